@@ -1,0 +1,11 @@
+package org.evojoint.constraint;
+
+/** A constraint definition that describes no usable region (a degenerate cone or polygon). */
+public final class InvalidConstraintException extends IllegalArgumentException {
+
+    private static final long serialVersionUID = 1L;
+
+    public InvalidConstraintException(String message) {
+        super(message);
+    }
+}
