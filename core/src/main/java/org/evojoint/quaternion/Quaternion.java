@@ -96,7 +96,7 @@ public record Quaternion(double w, double x, double y, double z) {
     }
 
     /**
-     * This quaternion scaled to unit length.
+     * This quaternion scaled to unit length; one already within 2 ulps of unit length is returned unchanged.
      *
      * @throws IllegalArgumentException for a zero or non-finite quaternion, which represents no rotation
      */
@@ -104,6 +104,9 @@ public record Quaternion(double w, double x, double y, double z) {
         double n = norm();
         if (!(n > 0) || !Double.isFinite(n)) {
             throw new IllegalArgumentException("cannot normalise the quaternion " + this + ": its norm is " + n);
+        }
+        if (Math.abs(n - 1) <= 2 * Math.ulp(1.0)) {
+            return this;
         }
         return new Quaternion(w / n, x / n, y / n, z / n);
     }

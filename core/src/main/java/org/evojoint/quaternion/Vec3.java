@@ -65,7 +65,8 @@ public record Vec3(double x, double y, double z) {
     }
 
     /**
-     * This vector scaled to unit length.
+     * This vector scaled to unit length. A vector whose norm is already within 2 ulps of 1 is returned
+     * unchanged, so normalising is idempotent (a resolved configuration reads back bit for bit).
      *
      * @throws IllegalArgumentException if the vector is zero or not finite: such a vector has no direction,
      *                                  and silently returning NaN would poison everything downstream
@@ -74,6 +75,9 @@ public record Vec3(double x, double y, double z) {
         double n = norm();
         if (!(n > 0) || !Double.isFinite(n)) {
             throw new IllegalArgumentException("cannot normalise the vector " + this + ": it has no direction");
+        }
+        if (Math.abs(n - 1) <= 2 * Math.ulp(1.0)) {
+            return this;
         }
         return new Vec3(x / n, y / n, z / n);
     }

@@ -1,0 +1,105 @@
+package org.evojoint.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.evojoint.config.ConfigReader;
+import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.DatasetCsv;
+import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.Pca;
+import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.Split;
+import org.evojoint.io.Json;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code evojoint dataset CONFIG.json --out FILE.csv}: generates every split into one CSV. */
+@Command(name = "dataset", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Generate the train, validation and test splits of a configuration's dataset into one CSV,",
+            "and print a summary: counts, invalid share, excluded points, PCA of the inputs."})
+final class DatasetCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "CONFIG.json", description = "Run configuration (see docs/configuration.md).")
+    Path config;
+
+    @Option(names = {"-o", "--out"}, required = true, paramLabel = "FILE.csv", description = "Output CSV file.")
+    Path out;
+
+    @Option(names = {"-f", "--force"}, description = "Replace the output file if it exists.")
+    boolean force;
+
+    @Option(names = "--seed", paramLabel = "S", description = "Override dataset.seed.")
+    Long seed;
+
+    @Option(names = "--json", description = "Print the summary as JSON.")
+    boolean json;
+
+    @Override
+    public Integer call() {
+        RunConfig rc = ConfigReader.read(config);
+        Outputs.checkFile(out, force);
+        var spec0 = rc.dataset();
+        if (seed != null) {
+            spec0 = new org.evojoint.dataset.DatasetSpec(spec0.sampler(), spec0.train(), spec0.validation(),
+                    spec0.test(), spec0.hemisphere(), spec0.target(), spec0.invalidShare(), seed);
+        }
+        Dataset data = DatasetGenerator.generate(rc.joint(), spec0);
+        DatasetCsv.write(data, out);
+        PrintWriter w = spec.commandLine().getOut();
+        Pca pca = Pca.of(data.all());
+        if (json) {
+            w.print(Json.write(summaryJson(data, pca)));
+        } else {
+            printSummary(w, rc, data, pca);
+            w.println("wrote " + out);
+        }
+        return ExitCodes.OK;
+    }
+
+    private void printSummary(PrintWriter w, RunConfig rc, Dataset data, Pca pca) {
+        w.printf(Locale.ROOT, "dataset of %s: %s, limb %s, sampler %s, hemisphere %s, target %s, seed %d%n",
+                config, rc.joint().constraint(), rc.limbAxis(), rc.dataset().sampler().label(),
+                rc.dataset().hemisphere().label(), rc.dataset().target().label(), seed != null ? seed : rc.dataset().seed());
+        w.printf(Locale.ROOT, "  %-10s %9s %9s %9s %9s%n", "split", "patterns", "invalid", "share", "excluded");
+        for (Split s : Split.values()) {
+            row(w, s.label(), data.split(s), data.excluded(s));
+        }
+        row(w, "all", data.all(), data.totalExcluded());
+        PcaReport.print(w, "PCA of the inputs", pca);
+    }
+
+    private static void row(PrintWriter w, String label, PatternSet set, int excluded) {
+        w.printf(Locale.ROOT, "  %-10s %9d %9d %8.2f%% %9d%n", label, set.size(), set.invalidCount(),
+                set.isEmpty() ? 0.0 : 100 * set.invalidShare(), excluded);
+    }
+
+    private ObjectNode summaryJson(Dataset data, Pca pca) {
+        ObjectNode o = JsonNodeFactory.instance.objectNode();
+        o.put("out", out.toString());
+        ObjectNode splits = o.putObject("splits");
+        for (Split s : Split.values()) {
+            ObjectNode e = splits.putObject(s.label());
+            PatternSet set = data.split(s);
+            e.put("patterns", set.size());
+            e.put("invalid", set.invalidCount());
+            e.put("excluded", data.excluded(s));
+        }
+        o.put("excluded", data.totalExcluded());
+        o.set("pca", PcaReport.json(pca));
+        return o;
+    }
+}

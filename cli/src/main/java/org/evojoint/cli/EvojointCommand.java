@@ -1,0 +1,30 @@
+package org.evojoint.cli;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** The root command: a list of subcommands. */
+@Command(name = "evojoint",
+        mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        description = "Joint constraints learned by evolved-topology neural networks (GMLPs) in quaternion space.",
+        subcommands = {DatasetCommand.class, PcaCommand.class, CommandLine.HelpCommand.class},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {
+            "0:success",
+            "1:internal error (a bug; set EVOJOINT_DEBUG=1 for a stack trace)",
+            "2:bad command line",
+            "3:unusable input (configuration, dataset or network file)",
+            "4:file-system error",
+            "5:output exists (use --force)",
+            "130:interrupted"})
+final class EvojointCommand implements Runnable {
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        throw new CommandLine.ParameterException(spec.commandLine(), "a command is required");
+    }
+}

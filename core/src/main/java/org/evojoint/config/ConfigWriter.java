@@ -1,0 +1,90 @@
+package org.evojoint.config;
+
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.evojoint.dataset.DatasetSpec;
+import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.io.Json;
+import org.evojoint.quaternion.Vec3;
+
+/**
+ * Writes a resolved configuration with every default spelled out, in the same keys {@link ConfigReader}
+ * reads, so that {@code read(write(c))} equals {@code c}.
+ */
+public final class ConfigWriter {
+
+    private static final JsonNodeFactory F = JsonNodeFactory.instance;
+
+    private ConfigWriter() {
+    }
+
+    public static String toJsonString(RunConfig c) {
+        return Json.write(toJson(c));
+    }
+
+    public static ObjectNode toJson(RunConfig c) {
+        ObjectNode root = F.objectNode();
+        root.put("name", c.name());
+        root.put("description", c.description());
+        root.putObject("limb").set("axis", direction(c.limbAxis()));
+        root.set("constraint", constraint(c.constraint()));
+        root.set("dataset", dataset(c.dataset()));
+        return root;
+    }
+
+    public static ObjectNode constraint(ConstraintConfig cc) {
+        ObjectNode o = F.objectNode();
+        o.put("type", cc.type());
+        o.set("center", direction(cc.center()));
+        if (cc instanceof ConstraintConfig.Cone) {
+            o.put("radiusDeg", ((ConstraintConfig.Cone) cc).radiusDeg());
+        } else {
+            ArrayNode vs = o.putArray("vertices");
+            for (Vec3 v : ((ConstraintConfig.Polygon) cc).vertices()) {
+                vs.add(vector(v));
+            }
+        }
+        return o;
+    }
+
+    private static ObjectNode dataset(DatasetSpec d) {
+        ObjectNode o = F.objectNode();
+        o.put("sampler", d.sampler().label());
+        if (d.sampler() instanceof SamplerSpec.SwingTwist) {
+            SamplerSpec.SwingTwist st = (SamplerSpec.SwingTwist) d.sampler();
+            o.putArray("twistRangeDeg").add(st.minDeg()).add(st.maxDeg());
+        }
+        o.put("train", d.train());
+        o.put("validation", d.validation());
+        o.put("test", d.test());
+        o.put("hemisphere", d.hemisphere().label());
+        o.put("target", d.target().label());
+        if (d.invalidShare().isPresent()) {
+            o.put("invalidShare", d.invalidShare().getAsDouble());
+        } else {
+            o.putNull("invalidShare");
+        }
+        o.put("seed", d.seed());
+        return o;
+    }
+
+    /** A principal axis as its name, any other direction as {@code [x, y, z]}. */
+    public static com.fasterxml.jackson.databind.JsonNode direction(Vec3 v) {
+        if (v.equals(Vec3.X)) {
+            return F.textNode("X");
+        }
+        if (v.equals(Vec3.Y)) {
+            return F.textNode("Y");
+        }
+        if (v.equals(Vec3.Z)) {
+            return F.textNode("Z");
+        }
+        return vector(v);
+    }
+
+    public static ArrayNode vector(Vec3 v) {
+        return F.arrayNode().add(v.x()).add(v.y()).add(v.z());
+    }
+}

@@ -1,0 +1,146 @@
+package org.evojoint.dataset;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.EnumMap;
+import java.util.Map;
+
+import org.evojoint.constraint.Joint;
+import org.evojoint.io.AtomicFiles;
+import org.evojoint.io.InputFileException;
+
+/**
+ * The dataset file format: one CSV with every split, header
+ * {@code split,in_w,in_x,in_y,in_z,out_w,out_x,out_y,out_z,valid}. {@code split} is {@code train},
+ * {@code validation} or {@code test}; {@code valid} is 1 or 0; numbers are written with
+ * {@code Double.toString}, which reads back to the same bits.
+ */
+public final class DatasetCsv {
+
+    public static final String HEADER = "split,in_w,in_x,in_y,in_z,out_w,out_x,out_y,out_z,valid";
+    private static final String[] COLUMNS = HEADER.split(",");
+
+    private DatasetCsv() {
+    }
+
+    /** Writes {@code dataset} to {@code path} atomically (replacing any existing file). */
+    public static void write(Dataset dataset, Path path) {
+        AtomicFiles.writeText(path, w -> write(dataset, w));
+    }
+
+    public static void write(Dataset dataset, Writer w) throws IOException {
+        w.write(HEADER);
+        w.write('\n');
+        StringBuilder line = new StringBuilder(256);
+        for (Split split : Split.values()) {
+            PatternSet set = dataset.split(split);
+            double[][] in = set.inputs(), out = set.targets();
+            for (int i = 0; i < set.size(); i++) {
+                line.setLength(0);
+                line.append(split.label());
+                for (int c = 0; c < 4; c++) {
+                    line.append(',').append(in[c][i]);
+                }
+                for (int c = 0; c < 4; c++) {
+                    line.append(',').append(out[c][i]);
+                }
+                line.append(',').append(set.valid(i) ? '1' : '0').append('\n');
+                w.append(line);
+            }
+        }
+    }
+
+    /**
+     * Reads a dataset file. Every problem (missing file, wrong header, a bad field, an input that is not a unit
+     * quaternion) is an {@link InputFileException} naming the line.
+     */
+    public static Dataset read(Path path) {
+        Map<Split, PatternSet.Builder> builders = new EnumMap<>(Split.class);
+        for (Split s : Split.values()) {
+            builders.put(s, new PatternSet.Builder(1024));
+        }
+        try (BufferedReader r = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
+            String header = r.readLine();
+            if (header == null) {
+                throw new InputFileException(path, "the file is empty (expected the header " + HEADER + ")");
+            }
+            if (header.startsWith("\uFEFF")) {
+                header = header.substring(1);
+            }
+            if (!header.trim().equals(HEADER)) {
+                throw new InputFileException(path, "line 1: unexpected header \"" + abbreviate(header)
+                        + "\" (expected " + HEADER + ")");
+            }
+            double[] in = new double[4], out = new double[4];
+            String line;
+            int lineNo = 1;
+            while ((line = r.readLine()) != null) {
+                lineNo++;
+                if (line.isBlank()) {
+                    continue;
+                }
+                String[] f = line.split(",", -1);
+                if (f.length != COLUMNS.length) {
+                    throw new InputFileException(path, "line " + lineNo + ": expected " + COLUMNS.length
+                            + " fields, got " + f.length);
+                }
+                Split split = Split.fromLabel(f[0].trim());
+                if (split == null) {
+                    throw new InputFileException(path, "line " + lineNo + ": unknown split \"" + abbreviate(f[0])
+                            + "\" (expected train, validation or test)");
+                }
+                for (int c = 0; c < 4; c++) {
+                    in[c] = number(path, lineNo, f, 1 + c);
+                    out[c] = number(path, lineNo, f, 5 + c);
+                }
+                double norm = Math.sqrt(in[0] * in[0] + in[1] * in[1] + in[2] * in[2] + in[3] * in[3]);
+                if (Math.abs(norm - 1) > Joint.UNIT_TOLERANCE) {
+                    throw new InputFileException(path, "line " + lineNo + ": the input is not a unit quaternion (norm "
+                            + norm + ")");
+                }
+                String v = f[9].trim();
+                if (!v.equals("0") && !v.equals("1")) {
+                    throw new InputFileException(path, "line " + lineNo + ": valid must be 0 or 1, got \""
+                            + abbreviate(v) + "\"");
+                }
+                builders.get(split).add(in, out, v.equals("1"));
+            }
+        } catch (NoSuchFileException e) {
+            throw new InputFileException(path, "no such file");
+        } catch (AccessDeniedException e) {
+            throw new InputFileException(path, "permission denied");
+        } catch (java.nio.charset.MalformedInputException e) {
+            throw new InputFileException(path, "not a UTF-8 text file");
+        } catch (IOException e) {
+            throw new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
+                    : "cannot read: " + e.getMessage());
+        }
+        Map<Split, PatternSet> sets = new EnumMap<>(Split.class);
+        builders.forEach((s, b) -> sets.put(s, b.build()));
+        return new Dataset(sets, Map.of());
+    }
+
+    private static double number(Path path, int lineNo, String[] f, int col) {
+        String s = f[col].trim();
+        try {
+            double d = Double.parseDouble(s);
+            if (!Double.isFinite(d)) {
+                throw new NumberFormatException();
+            }
+            return d;
+        } catch (NumberFormatException e) {
+            throw new InputFileException(path, "line " + lineNo + ": " + COLUMNS[col] + " is not a finite number: \""
+                    + abbreviate(s) + "\"");
+        }
+    }
+
+    private static String abbreviate(String s) {
+        return s.length() <= 60 ? s : s.substring(0, 57) + "...";
+    }
+}

@@ -1,0 +1,171 @@
+package org.evojoint.dataset;
+
+import java.util.Arrays;
+
+import org.evojoint.quaternion.Quaternion;
+
+/**
+ * An immutable set of patterns: input quaternions, target quaternions and validity flags, stored
+ * structure-of-arrays (one array per quaternion component), the layout the training kernels stream over.
+ *
+ * <p>The component arrays handed out by {@link #inputs()} and {@link #targets()} are views for speed;
+ * callers must not modify them.
+ */
+public final class PatternSet {
+
+    private final int size;
+    private final double[][] in;
+    private final double[][] out;
+    private final boolean[] valid;
+
+    private PatternSet(double[][] in, double[][] out, boolean[] valid) {
+        this.size = valid.length;
+        this.in = in;
+        this.out = out;
+        this.valid = valid;
+    }
+
+    /** A pattern set from component-major copies of the given arrays ({@code in[c][i]}, {@code c = w,x,y,z}). */
+    public static PatternSet of(double[][] in, double[][] out, boolean[] valid) {
+        int n = valid.length;
+        if (in.length != 4 || out.length != 4) {
+            throw new IllegalArgumentException("patterns have 4 input and 4 output components");
+        }
+        double[][] ic = new double[4][], oc = new double[4][];
+        for (int c = 0; c < 4; c++) {
+            if (in[c].length != n || out[c].length != n) {
+                throw new IllegalArgumentException("component arrays must all have " + n + " entries");
+            }
+            ic[c] = in[c].clone();
+            oc[c] = out[c].clone();
+        }
+        return new PatternSet(ic, oc, valid.clone());
+    }
+
+    public static PatternSet empty() {
+        return new PatternSet(new double[4][0], new double[4][0], new boolean[0]);
+    }
+
+    public int size() {
+        return size;
+    }
+
+    public boolean isEmpty() {
+        return size == 0;
+    }
+
+    public Quaternion input(int i) {
+        return new Quaternion(in[0][i], in[1][i], in[2][i], in[3][i]);
+    }
+
+    public Quaternion target(int i) {
+        return new Quaternion(out[0][i], out[1][i], out[2][i], out[3][i]);
+    }
+
+    public boolean valid(int i) {
+        return valid[i];
+    }
+
+    /** Input component arrays {@code [w, x, y, z][pattern]}; a view, not to be modified. */
+    public double[][] inputs() {
+        return in;
+    }
+
+    /** Target component arrays {@code [w, x, y, z][pattern]}; a view, not to be modified. */
+    public double[][] targets() {
+        return out;
+    }
+
+    public int invalidCount() {
+        int k = 0;
+        for (boolean v : valid) {
+            if (!v) {
+                k++;
+            }
+        }
+        return k;
+    }
+
+    /** The share of invalid patterns, or NaN for an empty set. */
+    public double invalidShare() {
+        return size == 0 ? Double.NaN : invalidCount() / (double) size;
+    }
+
+    /** The concatenation of several sets, in order. */
+    public static PatternSet concat(PatternSet... sets) {
+        int n = 0;
+        for (PatternSet s : sets) {
+            n += s.size;
+        }
+        double[][] ic = new double[4][n], oc = new double[4][n];
+        boolean[] v = new boolean[n];
+        int at = 0;
+        for (PatternSet s : sets) {
+            for (int c = 0; c < 4; c++) {
+                System.arraycopy(s.in[c], 0, ic[c], at, s.size);
+                System.arraycopy(s.out[c], 0, oc[c], at, s.size);
+            }
+            System.arraycopy(s.valid, 0, v, at, s.size);
+            at += s.size;
+        }
+        return new PatternSet(ic, oc, v);
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        if (!(o instanceof PatternSet)) {
+            return false;
+        }
+        PatternSet p = (PatternSet) o;
+        return Arrays.deepEquals(in, p.in) && Arrays.deepEquals(out, p.out) && Arrays.equals(valid, p.valid);
+    }
+
+    @Override
+    public int hashCode() {
+        return Arrays.deepHashCode(in) * 31 + Arrays.hashCode(valid);
+    }
+
+    /** Accumulates patterns one at a time. */
+    public static final class Builder {
+        private double[][] in = new double[4][16], out = new double[4][16];
+        private boolean[] valid = new boolean[16];
+        private int n;
+
+        public Builder(int expected) {
+            int cap = Math.max(1, expected);
+            in = new double[4][cap];
+            out = new double[4][cap];
+            valid = new boolean[cap];
+        }
+
+        public Builder add(double[] input, double[] target, boolean isValid) {
+            if (n == valid.length) {
+                int cap = n * 2;
+                for (int c = 0; c < 4; c++) {
+                    in[c] = Arrays.copyOf(in[c], cap);
+                    out[c] = Arrays.copyOf(out[c], cap);
+                }
+                valid = Arrays.copyOf(valid, cap);
+            }
+            for (int c = 0; c < 4; c++) {
+                in[c][n] = input[c];
+                out[c][n] = target[c];
+            }
+            valid[n++] = isValid;
+            return this;
+        }
+
+        public int size() {
+            return n;
+        }
+
+        public PatternSet build() {
+            double[][] ic = new double[4][], oc = new double[4][];
+            for (int c = 0; c < 4; c++) {
+                ic[c] = Arrays.copyOf(in[c], n);
+                oc[c] = Arrays.copyOf(out[c], n);
+            }
+            return new PatternSet(ic, oc, Arrays.copyOf(valid, n));
+        }
+    }
+}

@@ -1,0 +1,106 @@
+package org.evojoint.dataset;
+
+import org.ejml.data.Complex_F64;
+import org.ejml.data.DMatrixRMaj;
+import org.ejml.dense.row.factory.DecompositionFactory_DDRM;
+import org.ejml.interfaces.decomposition.EigenDecomposition_F64;
+
+/**
+ * Principal component analysis of the input quaternions of a pattern set, the analysis of the paper's
+ * section 3.1 and Table II.
+ *
+ * <p>The covariance is the 4x4 sample covariance (divisor {@code n - 1}) of the inputs taken as 4-vectors
+ * {@code (w, x, y, z)}. Eigen-pairs come from EJML's symmetric eigen-decomposition, sorted by decreasing
+ * eigenvalue; eigenvalues within 1e-12 of the trace of zero (rounding noise) are reported as 0.
+ * Each eigenvector's sign is fixed so that its largest-magnitude component is positive.
+ *
+ * @param patterns             number of inputs analysed
+ * @param mean                 the mean input {@code (w, x, y, z)}
+ * @param eigenvalues          descending
+ * @param eigenvectors         {@code eigenvectors[i]} is the unit principal component {@code i}
+ * @param contributions        each eigenvalue as a percentage of their sum
+ * @param contributionVariance the sample variance (divisor 3) of the four percentages: Table II's "variance
+ *                             of eigenvector contributions" (40, 30, 30, 0 per cent gives 300)
+ * @param firstComponentAngleDeg the rotation angle in degrees between the first principal component, read as
+ *                             a unit quaternion, and the identity: {@code 2 acos |e1.w|}
+ */
+public record Pca(int patterns, double[] mean, double[] eigenvalues, double[][] eigenvectors,
+                  double[] contributions, double contributionVariance, double firstComponentAngleDeg) {
+
+    /** The PCA of the inputs of {@code set}, which needs at least 2 patterns. */
+    public static Pca of(PatternSet set) {
+        return of(set.inputs(), set.size());
+    }
+
+    /** The PCA of the 4-vectors {@code data[c][i]} for {@code i < n}. */
+    public static Pca of(double[][] data, int n) {
+        if (n < 2) {
+            throw new IllegalArgumentException("PCA needs at least 2 patterns, got " + n);
+        }
+        double[] mean = new double[4];
+        for (int c = 0; c < 4; c++) {
+            double s = 0;
+            for (int i = 0; i < n; i++) {
+                s += data[c][i];
+            }
+            mean[c] = s / n;
+        }
+        DMatrixRMaj cov = new DMatrixRMaj(4, 4);
+        for (int a = 0; a < 4; a++) {
+            for (int b = a; b < 4; b++) {
+                double s = 0;
+                for (int i = 0; i < n; i++) {
+                    s += (data[a][i] - mean[a]) * (data[b][i] - mean[b]);
+                }
+                cov.set(a, b, s / (n - 1));
+                cov.set(b, a, s / (n - 1));
+            }
+        }
+        double trace = cov.get(0, 0) + cov.get(1, 1) + cov.get(2, 2) + cov.get(3, 3);
+        EigenDecomposition_F64<DMatrixRMaj> eig = DecompositionFactory_DDRM.eig(4, true, true);
+        if (!eig.decompose(cov)) {
+            throw new ArithmeticException("the eigen-decomposition of the input covariance failed");
+        }
+        Integer[] order = {0, 1, 2, 3};
+        double[] raw = new double[4];
+        for (int i = 0; i < 4; i++) {
+            Complex_F64 ev = eig.getEigenvalue(i);
+            raw[i] = ev.real;
+        }
+        java.util.Arrays.sort(order, (i, j) -> Double.compare(raw[j], raw[i]));
+        double[] values = new double[4];
+        double[][] vectors = new double[4][4];
+        for (int r = 0; r < 4; r++) {
+            int i = order[r];
+            values[r] = Math.abs(raw[i]) <= 1e-12 * trace ? 0 : raw[i]; // rounding noise of a zero eigenvalue
+            DMatrixRMaj vec = eig.getEigenVector(i);
+            double norm = 0;
+            int big = 0;
+            for (int c = 0; c < 4; c++) {
+                norm += vec.get(c) * vec.get(c);
+                if (Math.abs(vec.get(c)) > Math.abs(vec.get(big))) {
+                    big = c;
+                }
+            }
+            double sign = vec.get(big) < 0 ? -1 : 1;
+            for (int c = 0; c < 4; c++) {
+                vectors[r][c] = sign * vec.get(c) / Math.sqrt(norm);
+            }
+        }
+        double total = values[0] + values[1] + values[2] + values[3];
+        double[] pct = new double[4];
+        double mp = 0;
+        for (int r = 0; r < 4; r++) {
+            pct[r] = total > 0 ? 100 * values[r] / total : 25;
+            mp += pct[r] / 4;
+        }
+        double var = 0;
+        for (int r = 0; r < 4; r++) {
+            var += (pct[r] - mp) * (pct[r] - mp) / 3;
+        }
+        double[] e1 = vectors[0];
+        double angle = Math.toDegrees(2 * Math.atan2(Math.sqrt(e1[1] * e1[1] + e1[2] * e1[2] + e1[3] * e1[3]),
+                Math.abs(e1[0])));
+        return new Pca(n, mean, values, vectors, pct, var, angle);
+    }
+}

@@ -1,0 +1,94 @@
+package org.evojoint.io;
+
+import java.io.IOException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.StreamReadFeature;
+import com.fasterxml.jackson.core.json.JsonReadFeature;
+import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.json.JsonMapper;
+
+/**
+ * The project's JSON conventions: strict reading (duplicate keys, trailing content and non-finite numbers are
+ * errors), pretty-printed writing, doubles written in full precision ({@code Double.toString}, which reads
+ * back to the same bits).
+ */
+public final class Json {
+
+    private static final ObjectMapper MAPPER = JsonMapper.builder()
+            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
+            .disable(JsonReadFeature.ALLOW_NON_NUMERIC_NUMBERS)
+            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+            .enable(SerializationFeature.INDENT_OUTPUT)
+            .build();
+
+    private Json() {
+    }
+
+    public static ObjectMapper mapper() {
+        return MAPPER;
+    }
+
+    /** Reads a JSON document, turning every failure into a one-line {@link InputFileException}. */
+    public static JsonNode readTree(Path path) {
+        String text;
+        try {
+            text = Files.readString(path);
+        } catch (NoSuchFileException e) {
+            throw new InputFileException(path, "no such file");
+        } catch (AccessDeniedException e) {
+            throw new InputFileException(path, "permission denied");
+        } catch (IOException e) {
+            throw new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
+                    : "cannot read: " + e.getMessage());
+        }
+        try {
+            return parse(text);
+        } catch (JsonProcessingException e) {
+            throw new InputFileException(path, describe(e));
+        }
+    }
+
+    public static JsonNode parse(String text) throws JsonProcessingException {
+        if (text.isBlank()) {
+            throw new com.fasterxml.jackson.core.JsonParseException((JsonParser) null, "the document is empty");
+        }
+        JsonNode n = MAPPER.readTree(text);
+        if (n == null || n.isMissingNode()) {
+            throw new com.fasterxml.jackson.core.JsonParseException((JsonParser) null, "the document is empty");
+        }
+        return n;
+    }
+
+    /** "malformed JSON at line L, column C: reason", one line. */
+    public static String describe(JsonProcessingException e) {
+        String reason = e.getOriginalMessage();
+        if (reason == null) {
+            reason = "unreadable";
+        }
+        reason = reason.replaceAll("\\s+", " ").trim();
+        JsonLocation loc = e.getLocation();
+        if (loc != null && loc.getLineNr() > 0) {
+            return "malformed JSON at line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ": " + reason;
+        }
+        return "malformed JSON: " + reason;
+    }
+
+    /** Pretty-printed JSON text of {@code node}, ending with a newline. */
+    public static String write(JsonNode node) {
+        try {
+            return MAPPER.writeValueAsString(node) + "\n";
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException("cannot serialise JSON", e);
+        }
+    }
+}

@@ -1,0 +1,116 @@
+package org.evojoint.metrics;
+
+import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.quaternion.QuaternionArrays;
+import org.evojoint.quaternion.Vec3;
+
+/**
+ * Error measures of network outputs against a pattern set.
+ *
+ * <ul>
+ *   <li>SSE and MSE compare the raw outputs with the targets.</li>
+ *   <li>For the geometric measures the output {@code o} is normalised to a unit quaternion before it is
+ *       applied; a zero (or non-finite) output counts as the identity. With target {@code correction} the
+ *       network-corrected orientation is {@code o q}, with {@code corrected} it is {@code o}; the ideal one is
+ *       {@code k q}, respectively the target.</li>
+ *   <li>Pythagorean error (the paper's l2 norm): the distance between the limb endpoints under the ideal and
+ *       the network-corrected orientation, for a limb of length 1.</li>
+ *   <li>Angular error: the geodesic angle between those two orientations, in degrees.</li>
+ *   <li>Validity: the network classifies a pattern invalid when its correction turns by more than the
+ *       threshold: the rotation angle of {@code o} (target {@code correction}), or the angle between {@code o}
+ *       and the input (target {@code corrected}).</li>
+ * </ul>
+ */
+public final class Metrics {
+
+    /** The default validity threshold in degrees. */
+    public static final double DEFAULT_THRESHOLD_DEG = 1.0;
+
+    private Metrics() {
+    }
+
+    /** {@code sum_i sum_c (outputs[c][i] - targets[c][i])^2} over the first {@code n} patterns. */
+    public static double sse(double[][] outputs, double[][] targets, int n) {
+        double s = 0;
+        for (int c = 0; c < 4; c++) {
+            double[] o = outputs[c], t = targets[c];
+            for (int i = 0; i < n; i++) {
+                double d = o[i] - t[i];
+                s += d * d;
+            }
+        }
+        return s;
+    }
+
+    /**
+     * All measures of the outputs {@code outputs[c][i]} (component-major, as the batch evaluator produces
+     * them) on {@code data}.
+     */
+    public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target, Vec3 limbAxis,
+                                       double thresholdDeg) {
+        int n = data.size();
+        double[][] in = data.inputs(), tg = data.targets();
+        double threshold = Math.toRadians(thresholdDeg);
+        double sumPy = 0, maxPy = 0, sumAng = 0, maxAng = 0;
+        long tp = 0, fp = 0, tn = 0, fn = 0;
+        double[] net = new double[4], ideal = new double[4], o = new double[4];
+        double[] eNet = new double[3], eIdeal = new double[3];
+        for (int i = 0; i < n; i++) {
+            for (int c = 0; c < 4; c++) {
+                o[c] = outputs[c][i];
+            }
+            unitOrIdentity(o);
+            double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
+            double turn;
+            if (target == TargetKind.CORRECTION) {
+                QuaternionArrays.multiply(o[0], o[1], o[2], o[3], qw, qx, qy, qz, net, 0);
+                QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], qw, qx, qy, qz, ideal, 0);
+                turn = 2 * Math.atan2(Math.sqrt(o[1] * o[1] + o[2] * o[2] + o[3] * o[3]), Math.abs(o[0]));
+            } else {
+                System.arraycopy(o, 0, net, 0, 4);
+                for (int c = 0; c < 4; c++) {
+                    ideal[c] = tg[c][i];
+                }
+                turn = QuaternionArrays.geodesicAngle(o[0], o[1], o[2], o[3], qw, qx, qy, qz);
+            }
+            QuaternionArrays.rotate(net[0], net[1], net[2], net[3], limbAxis.x(), limbAxis.y(), limbAxis.z(), eNet, 0);
+            QuaternionArrays.rotate(ideal[0], ideal[1], ideal[2], ideal[3], limbAxis.x(), limbAxis.y(), limbAxis.z(),
+                    eIdeal, 0);
+            double dx = eNet[0] - eIdeal[0], dy = eNet[1] - eIdeal[1], dz = eNet[2] - eIdeal[2];
+            double py = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double ang = Math.toDegrees(QuaternionArrays.geodesicAngle(net[0], net[1], net[2], net[3],
+                    ideal[0], ideal[1], ideal[2], ideal[3]));
+            sumPy += py;
+            maxPy = Math.max(maxPy, py);
+            sumAng += ang;
+            maxAng = Math.max(maxAng, ang);
+            boolean predictedInvalid = turn > threshold;
+            if (data.valid(i)) {
+                if (predictedInvalid) {
+                    fp++;
+                } else {
+                    tn++;
+                }
+            } else if (predictedInvalid) {
+                tp++;
+            } else {
+                fn++;
+            }
+        }
+        double sse = sse(outputs, tg, n);
+        return new ErrorReport(n, sse, n == 0 ? Double.NaN : sse / (4.0 * n), n == 0 ? Double.NaN : sumPy / n,
+                maxPy, n == 0 ? Double.NaN : sumAng / n, maxAng, thresholdDeg, new Confusion(tp, fp, tn, fn));
+    }
+
+    /** Normalises {@code o} in place; a zero or non-finite quaternion becomes the identity. */
+    public static void unitOrIdentity(double[] o) {
+        double norm = QuaternionArrays.normalizeInPlace(o, 0);
+        if (!(norm > 0) || !Double.isFinite(norm)) {
+            o[0] = 1;
+            o[1] = 0;
+            o[2] = 0;
+            o[3] = 0;
+        }
+    }
+}
