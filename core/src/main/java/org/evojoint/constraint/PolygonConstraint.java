@@ -286,7 +286,10 @@ public final class PolygonConstraint implements Constraint {
                 double kx = nx[i], ky = ny[i], kz = nz[i];
                 SphericalArcs.Crossing c = SphericalArcs.crossing(vx[i], vy[i], vz[i], vx[i1], vy[i1], vz[i1],
                         kx, ky, kz, vx[j], vy[j], vz[j], vx[j1], vy[j1], vz[j1], nx[j], ny[j], nz[j]);
-                if (c != SphericalArcs.Crossing.NONE) {
+                // DEGENERATE here is no crossing: no endpoint of either edge is on the other (checked above), so
+                // the edges lie on one great circle without overlapping (e.g. the two arm tops of a U), or a vertex
+                // of one lies on the other's great circle away from its arc
+                if (c == SphericalArcs.Crossing.CROSS) {
                     throw new InvalidConstraintException("polygon edges " + i + "-" + i1 + " and " + j + "-" + j1
                             + " cross: the polygon is not simple");
                 }

@@ -60,8 +60,10 @@ public final class QuaternionArrays {
         double s = aw * bw + ax * bx + ay * by + az * bz >= 0 ? 1 : -1;
         double dw = aw - s * bw, dx = ax - s * bx, dy = ay - s * by, dz = az - s * bz;
         double pw = aw + s * bw, px = ax + s * bx, py = ay + s * by, pz = az + s * bz;
-        return 4 * Math.atan2(Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz),
-                Math.sqrt(pw * pw + px * px + py * py + pz * pz));
+        // for rotations a half-turn apart (<a, b> ~ 0) rounding can make |a - sb| exceed |a + sb|, which would
+        // give pi plus an ulp; the true angle never exceeds pi
+        return Math.min(Math.PI, 4 * Math.atan2(Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz),
+                Math.sqrt(pw * pw + px * px + py * py + pz * pz)));
     }
 
     /**
