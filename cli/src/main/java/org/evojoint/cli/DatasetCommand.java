@@ -60,7 +60,7 @@ final class DatasetCommand implements Callable<Integer> {
         Dataset data = DatasetGenerator.generate(rc.joint(), spec0);
         DatasetCsv.write(data, out);
         PrintWriter w = spec.commandLine().getOut();
-        Pca pca = Pca.of(data.all());
+        Pca pca = data.totalSize() >= 2 ? Pca.of(data.all()) : null; // a valid configuration may ask for 1 pattern
         if (json) {
             w.print(Json.write(summaryJson(data, pca)));
         } else {
@@ -79,7 +79,11 @@ final class DatasetCommand implements Callable<Integer> {
             row(w, s.label(), data.split(s), data.excluded(s));
         }
         row(w, "all", data.all(), data.totalExcluded());
-        PcaReport.print(w, "PCA of the inputs", pca);
+        if (pca == null) {
+            w.println("PCA of the inputs: not computed, it needs at least 2 patterns");
+        } else {
+            PcaReport.print(w, "PCA of the inputs", pca);
+        }
     }
 
     private static void row(PrintWriter w, String label, PatternSet set, int excluded) {
@@ -99,7 +103,7 @@ final class DatasetCommand implements Callable<Integer> {
             e.put("excluded", data.excluded(s));
         }
         o.put("excluded", data.totalExcluded());
-        o.set("pca", PcaReport.json(pca));
+        o.set("pca", pca == null ? o.nullNode() : PcaReport.json(pca));
         return o;
     }
 }

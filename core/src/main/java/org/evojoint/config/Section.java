@@ -249,6 +249,10 @@ final class Section {
             c[i] = v.get(i).asDouble();
         }
         Vec3 d = new Vec3(c[0], c[1], c[2]);
+        if (Double.isInfinite(d.norm())) { // the squared length overflows: scaling down keeps the direction
+            double m = Math.max(Math.abs(c[0]), Math.max(Math.abs(c[1]), Math.abs(c[2])));
+            d = new Vec3(c[0] / m, c[1] / m, c[2] / m);
+        }
         if (d.norm() < 1e-12) {
             throw new ConfigException(where, "must be a non-zero vector, got " + d);
         }
