@@ -1,0 +1,84 @@
+package org.evojoint.config;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.OptionalDouble;
+
+import org.evojoint.dataset.DatasetSpec;
+import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.quaternion.Vec3;
+import org.junit.jupiter.api.Test;
+
+/** What a configuration gets when it leaves keys out. */
+class ConfigDefaultsTest {
+
+    @Test
+    void minimalConeConfigGetsEveryDefault() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}");
+
+        assertThat(c.name()).isEmpty();
+        assertThat(c.description()).isEmpty();
+        assertThat(c.limbAxis()).isEqualTo(Vec3.Y);
+        assertThat(c.constraint()).isEqualTo(new ConstraintConfig.Cone(Vec3.Y, 30));
+        assertThat(c.dataset()).isEqualTo(new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
+                HemisphereMode.AS_SAMPLED, TargetKind.CORRECTION, OptionalDouble.empty(), 1));
+    }
+
+    @Test
+    void coneCentreDefaultsToTheLimbAxis() {
+        RunConfig c = ConfigReader.parse(
+                "{\"limb\": {\"axis\": [0, 0, -2]}, \"constraint\": {\"type\": \"cone\", \"radiusDeg\": 45}}");
+
+        assertThat(c.limbAxis()).isEqualTo(new Vec3(0, 0, -1));
+        assertThat(c.constraint().center()).isEqualTo(new Vec3(0, 0, -1));
+    }
+
+    @Test
+    void emptyDatasetSectionMeansDefaults() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}, \"dataset\": {}}");
+
+        assertThat(c.dataset().train()).isEqualTo(1000);
+        assertThat(c.dataset().validation()).isEqualTo(500);
+        assertThat(c.dataset().test()).isEqualTo(1000);
+        assertThat(c.dataset().seed()).isEqualTo(1);
+    }
+
+    @Test
+    void nullMeansAbsent() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
+                + " \"dataset\": {\"invalidShare\": null, \"seed\": null}}");
+
+        assertThat(c.dataset().invalidShare()).isEmpty();
+        assertThat(c.dataset().seed()).isEqualTo(1);
+    }
+
+    @Test
+    void swingTwistWithoutRangeTwistsAllTheWay() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
+                + " \"dataset\": {\"sampler\": \"swing-twist\"}}");
+
+        assertThat(c.dataset().sampler()).isEqualTo(new SamplerSpec.SwingTwist(-180, 180));
+    }
+
+    @Test
+    void explicitValuesOverrideDefaults() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
+                + " \"dataset\": {\"sampler\": \"swing-twist\", \"twistRangeDeg\": [-45, 90.5], \"train\": 7,"
+                + " \"validation\": 0, \"test\": 3, \"hemisphere\": \"both\", \"target\": \"corrected\","
+                + " \"invalidShare\": 0.25, \"seed\": -9007199254740993}}");
+
+        assertThat(c.dataset()).isEqualTo(new DatasetSpec(new SamplerSpec.SwingTwist(-45, 90.5), 7, 0, 3,
+                HemisphereMode.BOTH, TargetKind.CORRECTED, OptionalDouble.of(0.25), -9007199254740993L));
+    }
+
+    @Test
+    void integralDoublesAreAcceptedAsCounts() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
+                + " \"dataset\": {\"train\": 1e3, \"test\": 20.0}}");
+
+        assertThat(c.dataset().train()).isEqualTo(1000);
+        assertThat(c.dataset().test()).isEqualTo(20);
+    }
+}
