@@ -29,7 +29,7 @@ final class PcaReport {
                 pca.firstComponentAngleDeg());
     }
 
-    /** Values that print as zero at six decimals print without a sign. */
+    /** Values that round to zero at six decimals print as +0.000000, never as -0.000000. */
     private static double clean(double v) {
         return Math.abs(v) < 5e-7 ? 0.0 : v;
     }

@@ -17,8 +17,14 @@ import org.evojoint.random.Rng;
  */
 public final class DatasetGenerator {
 
-    /** Rejection sampling gives up after this many draws per requested pattern (plus a fixed allowance). */
-    static final long MAX_DRAWS_PER_PATTERN = 10_000;
+    /**
+     * Draws allowed per requested pattern (with a floor of {@link #MIN_BUDGET}): balancing supports classes that
+     * turn up in at least about one draw in 2,000.
+     */
+    static final long DRAWS_PER_PATTERN = 2_000;
+    static final long MIN_BUDGET = 2_000_000;
+    /** How often the feasibility of the remaining work is re-estimated. */
+    static final long PROBE_DRAWS = 100_000;
 
     private DatasetGenerator() {
     }
@@ -55,20 +61,23 @@ public final class DatasetGenerator {
         PatternSet.Builder out = new PatternSet.Builder(size);
         double[] q = new double[4], k = new double[4], target = new double[4];
         int haveValid = 0, haveInvalid = 0, excluded = 0;
-        long draws = 0, maxDraws = MAX_DRAWS_PER_PATTERN * size + 1_000_000;
+        long draws = 0, drawnValid = 0, drawnInvalid = 0;
+        long budget = Math.max(MIN_BUDGET, DRAWS_PER_PATTERN * size);
         while (out.size() < size) {
-            if (++draws > maxDraws) {
-                throw new BalancingException(String.format(
-                        "cannot balance the %s split to an invalid share of %s: after %d draws it has %d of %d"
-                                + " valid and %d of %d invalid patterns", split.label(),
-                        spec.invalidShare().getAsDouble(), draws - 1, haveValid, wantValid, haveInvalid,
-                        wantInvalid));
+            if (++draws % PROBE_DRAWS == 0) {
+                checkFeasible(spec, split, draws, budget, drawnValid, wantValid - haveValid, drawnInvalid,
+                        wantInvalid - haveInvalid, excluded);
             }
             spec.sampler().sample(rng, joint.limb().restDirection(), q);
             boolean valid = corrector.correction(q, 0, k, 0);
             if (!valid && !corrector.lastUnique()) {
                 excluded++;
                 continue;
+            }
+            if (valid) {
+                drawnValid++;
+            } else {
+                drawnInvalid++;
             }
             if (wantValid >= 0 && (valid ? haveValid >= wantValid : haveInvalid >= wantInvalid)) {
                 continue;
@@ -102,6 +111,39 @@ public final class DatasetGenerator {
         }
         excludedOut[0] = excluded;
         return out.build();
+    }
+
+    /**
+     * Refuses, early, a split that rejection sampling cannot fill within {@code budget} draws: extrapolates from
+     * the rate at which each still-missing class has been drawn so far.
+     */
+    private static void checkFeasible(DatasetSpec spec, Split split, long draws, long budget, long drawnValid,
+                                      int missingValid,
+                                      long drawnInvalid, int missingInvalid, int excluded) {
+        double needed = draws;
+        if (spec.invalidShare().isPresent()) {
+            if (missingValid > 0) {
+                needed = Math.max(needed, draws + missingValid * (double) draws / Math.max(drawnValid, 1));
+            }
+            if (missingInvalid > 0) {
+                needed = Math.max(needed, draws + missingInvalid * (double) draws / Math.max(drawnInvalid, 1));
+            }
+        }
+        if (needed <= budget && draws < budget) {
+            return;
+        }
+        if (spec.invalidShare().isEmpty()) {
+            throw new BalancingException(String.format("cannot generate the %s split: %d of %d draws were excluded"
+                    + " (no unique nearest boundary point)", split.label(), excluded, draws));
+        }
+        boolean validMissing = missingValid > 0 && (missingInvalid <= 0 || drawnValid <= drawnInvalid);
+        long drawnClass = validMissing ? drawnValid : drawnInvalid;
+        throw new BalancingException(String.format(java.util.Locale.ROOT,
+                "cannot balance the %s split to an invalid share of %s: only %.4f%% of draws are %s, so %d more %s"
+                        + " patterns would take about %.3g draws (the limit is %d)",
+                split.label(), spec.invalidShare().getAsDouble(), 100.0 * drawnClass / draws,
+                validMissing ? "valid" : "invalid", validMissing ? missingValid : missingInvalid,
+                validMissing ? "valid" : "invalid", needed, budget));
     }
 
     /** {@link org.evojoint.quaternion.Quaternion#canonical()} in place. */

@@ -51,6 +51,9 @@ public final class Json {
             throw new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
                     : "cannot read: " + e.getMessage());
         }
+        if (text.startsWith("\uFEFF")) {
+            text = text.substring(1); // a byte-order mark some editors write
+        }
         try {
             return parse(text);
         } catch (JsonProcessingException e) {
