@@ -31,7 +31,60 @@ public final class ConfigWriter {
         root.putObject("limb").set("axis", direction(c.limbAxis()));
         root.set("constraint", constraint(c.constraint()));
         root.set("dataset", dataset(c.dataset()));
+        root.set("evolution", evolution(c.evolution()));
+        root.set("training", training(c.training()));
         return root;
+    }
+
+    private static ObjectNode evolution(EvolutionConfig e) {
+        ObjectNode o = F.objectNode();
+        o.put("generations", e.generations());
+        o.put("population", e.population());
+        o.put("maxHidden", e.maxHidden());
+        o.put("connectivity", e.connectivity());
+        o.put("evolveLinks", e.evolveLinks());
+        o.put("evolveHidden", e.evolveHidden());
+        o.put("evolveEpochs", e.evolveEpochs());
+        o.put("evolveInitialStep", e.evolveInitialStep());
+        o.put("evolveActivations", e.evolveActivations());
+        o.put("evolveTemplates", e.evolveTemplates());
+        ArrayNode acts = o.putArray("activations");
+        e.activations().forEach(a -> acts.add(a.label()));
+        o.put("hiddenActivation", e.hiddenActivation().label());
+        o.put("outputActivation", e.outputActivation().label());
+        o.put("regularizationWeight", e.regularizationWeight());
+        o.put("tournamentSize", e.tournamentSize());
+        o.put("winProbability", e.winProbability());
+        o.put("crossoverRate", e.crossoverRate());
+        if (Double.isNaN(e.mutationRate())) {
+            o.putNull("mutationRate");
+        } else {
+            o.put("mutationRate", e.mutationRate());
+        }
+        o.put("elitism", e.elitism());
+        o.put("lamarckian", e.lamarckian());
+        o.put("initialDensity", e.initialDensity());
+        o.put("minEpochs", e.minEpochs());
+        o.put("epochBits", e.epochBits());
+        o.put("seed", e.seed());
+        return o;
+    }
+
+    private static ObjectNode training(TrainingConfig t) {
+        ObjectNode o = F.objectNode();
+        o.put("algorithm", t.rprop().variant().label());
+        o.put("etaPlus", t.rprop().etaPlus());
+        o.put("etaMinus", t.rprop().etaMinus());
+        o.put("initialStep", t.rprop().initialStep());
+        o.put("minStep", t.rprop().minStep());
+        o.put("maxStep", t.rprop().maxStep());
+        o.put("maxEpochs", t.maxEpochs());
+        o.put("stopError", t.stopError());
+        o.put("stopMeasure", t.stopMeasure().label());
+        o.put("weightInit", t.weightInit());
+        o.put("initRange", t.initRange());
+        o.put("hidden", t.hidden());
+        return o;
     }
 
     public static ObjectNode constraint(ConstraintConfig cc) {

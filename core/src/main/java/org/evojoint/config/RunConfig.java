@@ -15,9 +15,24 @@ import org.evojoint.quaternion.Vec3;
  * @param limbAxis    the limb's rest direction (unit)
  * @param constraint  the valid region of endpoint directions
  * @param dataset     how patterns are generated
+ * @param evolution   the genetic algorithm and the genome
+ * @param training    RPROP and weight initialisation
  */
 public record RunConfig(String name, String description, Vec3 limbAxis, ConstraintConfig constraint,
-                        DatasetSpec dataset) {
+                        DatasetSpec dataset, EvolutionConfig evolution, TrainingConfig training) {
+
+    /** A configuration with the default evolution and training sections. */
+    public RunConfig(String name, String description, Vec3 limbAxis, ConstraintConfig constraint, DatasetSpec dataset) {
+        this(name, description, limbAxis, constraint, dataset, EvolutionConfig.DEFAULT, TrainingConfig.DEFAULT);
+    }
+
+    public RunConfig withEvolution(EvolutionConfig e) {
+        return new RunConfig(name, description, limbAxis, constraint, dataset, e, training);
+    }
+
+    public RunConfig withDataset(DatasetSpec d) {
+        return new RunConfig(name, description, limbAxis, constraint, d, evolution, training);
+    }
 
     /** The joint this configuration describes. */
     public Joint joint() {

@@ -1,0 +1,93 @@
+package org.evojoint.bench;
+
+import java.util.concurrent.TimeUnit;
+
+import org.openjdk.jmh.annotations.*;
+
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.NANOSECONDS)
+@State(Scope.Thread)
+@Warmup(iterations = 3, time = 1)
+@Measurement(iterations = 3, time = 1)
+@Fork(1)
+public class ActivationVariants {
+    @Param({"128", "512"})
+    int m;
+    double[] y, z;
+
+    @Setup
+    public void setup() {
+        y = new double[m];
+        z = new double[m];
+        for (int p = 0; p < m; p++) {
+            y[p] = (p - m / 2) * 0.05;
+        }
+    }
+
+    static double expH(double x) {
+        double t = x * 0x1p-10;
+        double r = 1 + t * (1 + t * (1.0 / 2 + t * (1.0 / 6 + t * (1.0 / 24 + t * (1.0 / 120
+                + t * (1.0 / 720 + t * (1.0 / 5040)))))));
+        r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r;
+        return r;
+    }
+
+    static double expE(double x) {
+        double t = x * 0x1p-10;
+        double t2 = t * t, t4 = t2 * t2;
+        double c01 = 1 + t, c23 = 0.5 + t * (1.0 / 6), c45 = 1.0 / 24 + t * (1.0 / 120), c67 = 1.0 / 720 + t * (1.0 / 5040);
+        double r = (c01 + t2 * c23) + t4 * (c45 + t2 * c67);
+        r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r;
+        return r;
+    }
+
+    @Benchmark
+    public double[] hornerClamp() {
+        for (int p = 0; p < m; p++) {
+            double x = Math.max(-40, Math.min(40, y[p]));
+            z[p] = 1 / (1 + expH(-x));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] horner() {
+        for (int p = 0; p < m; p++) {
+            z[p] = 1 / (1 + expH(-y[p]));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] estrin() {
+        for (int p = 0; p < m; p++) {
+            z[p] = 1 / (1 + expE(-y[p]));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] estrinClamp() {
+        for (int p = 0; p < m; p++) {
+            double x = Math.max(-40, Math.min(40, y[p]));
+            z[p] = 1 / (1 + expE(-x));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] mathExp() {
+        for (int p = 0; p < m; p++) {
+            z[p] = 1 / (1 + Math.exp(-y[p]));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] axpy() {
+        for (int p = 0; p < m; p++) {
+            z[p] += 0.3 * y[p];
+        }
+        return z;
+    }
+}

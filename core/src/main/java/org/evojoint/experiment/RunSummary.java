@@ -1,0 +1,32 @@
+package org.evojoint.experiment;
+
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.evojoint.metrics.ErrorReport;
+
+/** JSON renderings of metrics shared by run summaries, net provenance and the CLI. */
+public final class RunSummary {
+
+    private RunSummary() {
+    }
+
+    public static ObjectNode metrics(ErrorReport r) {
+        ObjectNode o = JsonNodeFactory.instance.objectNode();
+        o.put("patterns", r.patterns());
+        o.put("sse", r.sse());
+        o.put("mse", r.mse());
+        o.put("meanPythagorean", r.meanPythagorean());
+        o.put("maxPythagorean", r.maxPythagorean());
+        o.put("meanAngularDeg", r.meanAngularDeg());
+        o.put("maxAngularDeg", r.maxAngularDeg());
+        o.put("thresholdDeg", r.thresholdDeg());
+        ObjectNode c = o.putObject("confusion");
+        c.put("truePositive", r.confusion().truePositive());
+        c.put("falsePositive", r.confusion().falsePositive());
+        c.put("trueNegative", r.confusion().trueNegative());
+        c.put("falseNegative", r.confusion().falseNegative());
+        c.put("accuracy", r.confusion().accuracy());
+        return o;
+    }
+}

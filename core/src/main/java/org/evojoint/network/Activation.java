@@ -1,0 +1,94 @@
+package org.evojoint.network;
+
+/**
+ * The activation-function templates a node can use. A node computes
+ * {@code activation(gain * (bias + sum of weight x source output))}; the gain is 1 unless activation-template
+ * parameters are evolved (and it is folded into the weights when a net is exported).
+ *
+ * <p>The exponential is {@link #exp(double)}, a polynomial evaluation that HotSpot's C2 vectorises (it needs no
+ * bit tricks); scalar and vectorised loops therefore give bit-for-bit the same results, and training, evaluation
+ * and single queries agree exactly.
+ */
+public enum Activation {
+    /** {@code 1 / (1 + e^-x)}. */
+    LOGISTIC("logistic"),
+    /** {@code tanh(x)}, computed as {@code 1 - 2 / (1 + e^2x)}. */
+    TANH("tanh"),
+    /** {@code x}. */
+    IDENTITY("identity");
+
+    /** Inputs beyond which the logistic is 0 or 1 to double precision (|x| > 40: e^-40 = 4e-18). */
+    static final double LOGISTIC_CLAMP = 40;
+    /** Inputs beyond which tanh is -1 or 1 to double precision. */
+    static final double TANH_CLAMP = 20;
+
+    private final String label;
+
+    Activation(String label) {
+        this.label = label;
+    }
+
+    /** The name used in configuration and net files. */
+    public String label() {
+        return label;
+    }
+
+    public static Activation fromLabel(String label) {
+        for (Activation a : values()) {
+            if (a.label.equals(label)) {
+                return a;
+            }
+        }
+        return null;
+    }
+
+    /** The function's value at {@code x}. */
+    public double apply(double x) {
+        switch (this) {
+            case LOGISTIC: return logistic(x);
+            case TANH: return tanh(x);
+            default: return x;
+        }
+    }
+
+    /** The derivative, expressed through the function's value {@code y} (all three templates allow it). */
+    public double derivativeAt(double y) {
+        switch (this) {
+            case LOGISTIC: return y * (1 - y);
+            case TANH: return 1 - y * y;
+            default: return 1;
+        }
+    }
+
+    static double logistic(double x) {
+        double c = Math.max(-LOGISTIC_CLAMP, Math.min(LOGISTIC_CLAMP, x));
+        return 1 / (1 + exp(-c));
+    }
+
+    static double tanh(double x) {
+        double c = Math.max(-TANH_CLAMP, Math.min(TANH_CLAMP, x));
+        return 1 - 2 / (1 + exp(2 * c));
+    }
+
+    /**
+     * {@code e^x} for {@code |x| <= 40}: {@code (e^(x/1024))^1024}, the inner exponential by its degree-7 Taylor
+     * polynomial (error below 1e-16 for |x/1024| < 0.04), then ten squarings; relative error about 1e-13.
+     * Callers clamp the argument.
+     */
+    static double exp(double x) {
+        double t = x * 0x1p-10;
+        double r = 1 + t * (1 + t * (1.0 / 2 + t * (1.0 / 6 + t * (1.0 / 24 + t * (1.0 / 120
+                + t * (1.0 / 720 + t * (1.0 / 5040)))))));
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        return r;
+    }
+}
