@@ -36,6 +36,14 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
       </resource>
+      <!-- the regular sample, for 'evojoint bench' wherever it runs -->
+      <resource>
+        <directory>${project.basedir}/../samples</directory>
+        <includes>
+          <include>regular-cone-20.json</include>
+        </includes>
+        <targetPath>org/evojoint/cli/samples</targetPath>
+      </resource>
     </resources>
     <plugins>
       <plugin>

@@ -67,7 +67,7 @@ class CliErrorsTest {
                 Arguments.of("bad seed", ExitCodes.USAGE, new Object[] {"dataset", good, "--out", out, "--seed", "x"},
                         "--seed"),
                 Arguments.of("no command", ExitCodes.USAGE, new Object[] {}, "command"),
-                Arguments.of("unknown command", ExitCodes.USAGE, new Object[] {"train"}, "train"),
+                Arguments.of("unknown command", ExitCodes.USAGE, new Object[] {"frobnicate"}, "frobnicate"),
                 Arguments.of("unknown root option", ExitCodes.USAGE, new Object[] {"--colour"}, "--colour"));
     }
 

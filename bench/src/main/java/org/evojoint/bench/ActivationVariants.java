@@ -13,14 +13,17 @@ import org.openjdk.jmh.annotations.*;
 public class ActivationVariants {
     @Param({"128", "512"})
     int m;
-    double[] y, z;
+    double[] y, z, v, w;
 
     @Setup
     public void setup() {
         y = new double[m];
         z = new double[m];
+        v = new double[m];
+        w = new double[m];
         for (int p = 0; p < m; p++) {
             y[p] = (p - m / 2) * 0.05;
+            v[p] = -y[p];
         }
     }
 
@@ -71,6 +74,23 @@ public class ActivationVariants {
         for (int p = 0; p < m; p++) {
             double x = Math.max(-40, Math.min(40, y[p]));
             z[p] = 1 / (1 + expE(-x));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] hornerMin() {
+        for (int p = 0; p < m; p++) {
+            z[p] = 1 / (1 + expH(-Math.min(40, y[p])));
+        }
+        return z;
+    }
+
+    @Benchmark
+    public double[] hornerTwoArrays() {
+        for (int p = 0; p < m; p++) {
+            z[p] = 1 / (1 + expH(-Math.min(40, y[p])));
+            w[p] = 1 / (1 + expH(-Math.min(40, v[p])));
         }
         return z;
     }

@@ -8,7 +8,8 @@ import picocli.CommandLine.Command;
         mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
         description = "Joint constraints learned by evolved-topology neural networks (GMLPs) in quaternion space.",
-        subcommands = {DatasetCommand.class, PcaCommand.class, CommandLine.HelpCommand.class},
+        subcommands = {DatasetCommand.class, PcaCommand.class, EvolveCommand.class, ResumeCommand.class,
+            TrainCommand.class, BenchCommand.class, CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {
             "0:success",

@@ -137,19 +137,25 @@ public final class PolygonConstraint implements Constraint {
 
     @Override
     public void nearestBoundary(double x, double y, double z, BoundaryQuery out) {
-        double[] cand = out.scratch(4 * n); // per edge: point x, y, z and distance
+        // per edge: sin and cos of the candidate's distance, and the candidate point; distances are compared
+        // through sin(d_i - d_j) = s_i c_j - c_i s_j, which is exact near ties, so only the winner needs atan2
+        double[] cand = out.scratch(5 * n);
         int best = 0;
         for (int i = 0; i < n; i++) {
-            edgeNearest(i, x, y, z, cand, 4 * i);
-            if (cand[4 * i + 3] < cand[4 * best + 3]) {
+            int o = 5 * i;
+            edgeNearest(i, x, y, z, cand, o);
+            if (i > 0 && cand[o] * cand[5 * best + 1] - cand[o + 1] * cand[5 * best] < 0) {
                 best = i;
             }
         }
-        double bx0 = cand[4 * best], by0 = cand[4 * best + 1], bz0 = cand[4 * best + 2], d = cand[4 * best + 3];
+        int b = 5 * best;
+        double sb = cand[b], cb = cand[b + 1];
+        double bx0 = cand[b + 2], by0 = cand[b + 3], bz0 = cand[b + 4];
         boolean unique = !Double.isNaN(bx0);
         for (int i = 0; i < n && unique; i++) {
-            if (i != best && cand[4 * i + 3] - d <= TIE_TOLERANCE) {
-                double ex = cand[4 * i] - bx0, ey = cand[4 * i + 1] - by0, ez = cand[4 * i + 2] - bz0;
+            int o = 5 * i;
+            if (i != best && cand[o] * cb - cand[o + 1] * sb <= TIE_TOLERANCE) {
+                double ex = cand[o + 2] - bx0, ey = cand[o + 3] - by0, ez = cand[o + 4] - bz0;
                 // chord length ~ angle for nearby points; NaN (an edge pole) counts as a distinct point
                 unique = ex * ex + ey * ey + ez * ez <= SAME_POINT_TOLERANCE * SAME_POINT_TOLERANCE;
             }
@@ -159,34 +165,43 @@ public final class PolygonConstraint implements Constraint {
             by0 = vy[best];
             bz0 = vz[best];
         }
-        out.set(bx0, by0, bz0, d, unique);
+        out.set(bx0, by0, bz0, Math.atan2(sb, cb), unique);
     }
 
-    /** Writes edge {@code i}'s nearest point to {@code u} and its distance into {@code c[o..o+3]}. */
+    /**
+     * Writes the sine and cosine of the distance from {@code u} to edge {@code i}'s nearest point, and that point,
+     * into {@code c[o..o+4]}.
+     */
     private void edgeNearest(int i, double x, double y, double z, double[] c, int o) {
         double un = nx[i] * x + ny[i] * y + nz[i] * z;
         double px = x - un * nx[i], py = y - un * ny[i], pz = z - un * nz[i];
         double pn = Math.sqrt(px * px + py * py + pz * pz);
         if (pn <= TIE_TOLERANCE) { // u is a pole of the edge's great circle: the whole edge is equidistant
-            c[o] = Double.NaN;
-            c[o + 1] = Double.NaN;
+            c[o] = 1;
+            c[o + 1] = 0;
             c[o + 2] = Double.NaN;
-            c[o + 3] = Math.PI / 2;
+            c[o + 3] = Double.NaN;
+            c[o + 4] = Double.NaN;
             return;
         }
         if (px * ax[i] + py * ay[i] + pz * az[i] >= 0 && px * bx[i] + py * by[i] + pz * bz[i] >= 0) {
-            c[o] = px / pn;
-            c[o + 1] = py / pn;
-            c[o + 2] = pz / pn;
-            c[o + 3] = Math.atan2(Math.abs(un), pn);
+            double inv = 1 / pn;
+            c[o] = Math.abs(un); // |u| = 1: sin of the distance is |u.n|, its cosine |p|
+            c[o + 1] = pn;
+            c[o + 2] = px * inv;
+            c[o + 3] = py * inv;
+            c[o + 4] = pz * inv;
             return;
         }
         int j = i + 1 == n ? 0 : i + 1;
-        int e = vx[i] * x + vy[i] * y + vz[i] * z >= vx[j] * x + vy[j] * y + vz[j] * z ? i : j;
-        c[o] = vx[e];
-        c[o + 1] = vy[e];
-        c[o + 2] = vz[e];
-        c[o + 3] = angle(vx[e], vy[e], vz[e], x, y, z);
+        double di = vx[i] * x + vy[i] * y + vz[i] * z, dj = vx[j] * x + vy[j] * y + vz[j] * z;
+        int e = di >= dj ? i : j;
+        double ex = vy[e] * z - vz[e] * y, ey = vz[e] * x - vx[e] * z, ez = vx[e] * y - vy[e] * x;
+        c[o] = Math.sqrt(ex * ex + ey * ey + ez * ez);
+        c[o + 1] = di >= dj ? di : dj;
+        c[o + 2] = vx[e];
+        c[o + 3] = vy[e];
+        c[o + 4] = vz[e];
     }
 
     @Override
@@ -298,14 +313,9 @@ public final class PolygonConstraint implements Constraint {
     }
 
     private double distanceToEdge(int edge, double x, double y, double z, BoundaryQuery q) {
-        double[] c = q.scratch(4);
+        double[] c = q.scratch(5);
         edgeNearest(edge, x, y, z, c, 0);
-        return c[3];
-    }
-
-    private static double angle(double ax, double ay, double az, double bx, double by, double bz) {
-        double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-        return Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+        return Math.atan2(c[0], c[1]);
     }
 
     private static double[][] auxiliaryDirections(int count) {

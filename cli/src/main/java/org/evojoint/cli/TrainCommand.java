@@ -1,0 +1,94 @@
+package org.evojoint.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.evojoint.config.ConfigReader;
+import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.DatasetCsv;
+import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.experiment.TrainingRun;
+import org.evojoint.io.Json;
+import org.evojoint.io.NetFile;
+import org.evojoint.network.Network;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code evojoint train CONFIG.json --out DIR}: RPROP training of one fixed topology. */
+@Command(name = "train", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Train one fixed topology with RPROP: a layered all-to-all network with training.hidden",
+            "hidden nodes, or the topology and initial weights of --net. Writes DIR/trained-net.json,",
+            "DIR/training.csv (epoch,sse,mse) and DIR/config.json."})
+final class TrainCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "CONFIG.json", description = "Run configuration (training section).")
+    Path config;
+
+    @Option(names = "--data", paramLabel = "FILE.csv",
+            description = "Train on this dataset file's train split instead of the configuration's dataset.")
+    Path data;
+
+    @Option(names = "--net", paramLabel = "INIT.json", description = "Start from this net's topology and weights.")
+    Path net;
+
+    @Option(names = {"-o", "--out"}, required = true, paramLabel = "DIR", description = "Output directory.")
+    Path out;
+
+    @Option(names = "--seed", paramLabel = "S", description = "Seed of the initial weights (default: evolution.seed).")
+    Long seed;
+
+    @Option(names = {"-f", "--force"}, description = "Write into DIR even if it is not empty.")
+    boolean force;
+
+    @Option(names = "--json", description = "Print the summary as JSON.")
+    boolean json;
+
+    @Override
+    public Integer call() {
+        RunConfig rc = ConfigReader.read(config);
+        Network init = null;
+        if (net != null) {
+            NetFile nf = NetFile.read(net);
+            if (nf.target() != rc.dataset().target()) {
+                throw new CliException(ExitCodes.BAD_INPUT, net + ": the net's target is " + nf.target().label()
+                        + " but the configuration's dataset.target is " + rc.dataset().target().label());
+            }
+            init = nf.network();
+        }
+        Dataset d = data != null ? DatasetCsv.read(data) : DatasetGenerator.generate(rc.joint(), rc.dataset());
+        if (d.train().isEmpty()) {
+            throw new CliException(ExitCodes.BAD_INPUT, (data != null ? data : config) + ": there are no train patterns");
+        }
+        ObjectNode summary;
+        try {
+            summary = TrainingRun.run(rc, d, init, seed != null ? seed : rc.evolution().seed(), out, force);
+        } catch (EvolutionRun.DirectoryNotEmptyException e) {
+            throw new CliException(ExitCodes.OUTPUT_EXISTS, e.getMessage());
+        }
+        PrintWriter w = spec.commandLine().getOut();
+        if (json) {
+            w.print(Json.write(summary));
+            return ExitCodes.OK;
+        }
+        w.printf(Locale.ROOT, "trained %d hidden nodes, %d links for %d epochs%s in %.2f s; training MSE %.4e%n",
+                summary.get("hidden").asInt(), summary.get("links").asInt(), summary.get("epochs").asInt(),
+                summary.get("stopped").asBoolean() ? " (stopping error reached)" : "",
+                summary.get("seconds").asDouble(), summary.get("trainingMse").asDouble());
+        RunReport.metricsTable(w, summary.get("metrics"));
+        w.println("wrote " + out.resolve(TrainingRun.NET) + " and " + out.resolve(TrainingRun.CURVE));
+        return ExitCodes.OK;
+    }
+}
