@@ -51,7 +51,13 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, Comm
         CommandLine cmd = ex.getCommandLine();
         PrintWriter err = cmd.getErr();
         String name = cmd.getCommandSpec().qualifiedName();
-        err.println(name + ": " + oneLine(ex.getMessage()) + " (see '" + name + " --help')");
+        String message = ex.getMessage();
+        if (ex instanceof CommandLine.MissingParameterException && !cmd.getUnmatchedArguments().isEmpty()) {
+            // an unknown argument such as "-x" took a parameter's place; picocli blames the parameter, but the
+            // argument is the cause (numbers such as -0.5 are values, never unknown options)
+            message = "Unknown option: '" + cmd.getUnmatchedArguments().get(0) + "'";
+        }
+        err.println(name + ": " + oneLine(message) + " (see '" + name + " --help')");
         err.flush();
         return ExitCodes.USAGE;
     }

@@ -9,7 +9,8 @@ import picocli.CommandLine.Command;
         versionProvider = VersionProvider.class,
         description = "Joint constraints learned by evolved-topology neural networks (GMLPs) in quaternion space.",
         subcommands = {DatasetCommand.class, PcaCommand.class, EvolveCommand.class, ResumeCommand.class,
-            TrainCommand.class, BenchCommand.class, CommandLine.HelpCommand.class},
+            TrainCommand.class, EvalCommand.class, CorrectCommand.class, BenchCommand.class,
+            CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {
             "0:success",

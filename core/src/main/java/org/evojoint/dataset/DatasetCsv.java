@@ -8,6 +8,7 @@ import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.EnumMap;
 import java.util.Map;
 
@@ -61,6 +62,64 @@ public final class DatasetCsv {
      * quaternion) is an {@link InputFileException} naming the line.
      */
     public static Dataset read(Path path) {
+        return read(path, null);
+    }
+
+    /**
+     * Reads a dataset file like {@link #read(Path)} and also records the split of every pattern in file order,
+     * for outputs that must follow the file row by row even when its splits are interleaved.
+     */
+    public static FileOrder readWithOrder(Path path) {
+        FileOrder.Builder order = new FileOrder.Builder();
+        Dataset d = read(path, order);
+        return new FileOrder(d, order.build());
+    }
+
+    /**
+     * A dataset and the split of each of its patterns in file order: the {@code r}-th pattern of the file is the
+     * next unused pattern of {@code split(r)}. Immutable.
+     */
+    public static final class FileOrder {
+        private final Dataset dataset;
+        private final byte[] splits;
+
+        private FileOrder(Dataset dataset, byte[] splits) {
+            this.dataset = dataset;
+            this.splits = splits;
+        }
+
+        public Dataset dataset() {
+            return dataset;
+        }
+
+        /** The number of patterns. */
+        public int size() {
+            return splits.length;
+        }
+
+        /** The split of the {@code row}-th pattern of the file (0-based, counting patterns, not lines). */
+        public Split split(int row) {
+            return Split.values()[splits[row]];
+        }
+
+        private static final class Builder {
+            private byte[] a = new byte[1024];
+            private int n;
+
+            void add(Split s) {
+                if (n == a.length) {
+                    a = Arrays.copyOf(a, 2 * n);
+                }
+                a[n++] = (byte) s.ordinal();
+            }
+
+            byte[] build() {
+                return Arrays.copyOf(a, n);
+            }
+        }
+    }
+
+    private static Dataset read(Path path, FileOrder.Builder order) {
         Map<Split, PatternSet.Builder> builders = new EnumMap<>(Split.class);
         for (Split s : Split.values()) {
             builders.put(s, new PatternSet.Builder(1024));
@@ -110,6 +169,9 @@ public final class DatasetCsv {
                             + abbreviate(v) + "\"");
                 }
                 builders.get(split).add(in, out, v.equals("1"));
+                if (order != null) {
+                    order.add(split);
+                }
             }
         } catch (NoSuchFileException e) {
             throw new InputFileException(path, "no such file");

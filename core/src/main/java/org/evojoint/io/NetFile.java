@@ -4,8 +4,10 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
+import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
+import java.util.Objects;
 import java.util.Set;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -13,9 +15,11 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
+import org.evojoint.config.ConfigException;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
 import org.evojoint.dataset.TargetKind;
@@ -31,11 +35,22 @@ import org.evojoint.quaternion.Vec3;
  *
  * <p>Gains are folded into the weights before writing, so the file's arithmetic is exactly "activation(bias +
  * sum of weight x source)". Doubles are written in full precision; loading a file and evaluating it reproduces
- * the outputs of the network that was written, bit for bit.
+ * the outputs of {@link #network()} bit for bit.
  *
- * @param network    the network (gain 1 everywhere)
+ * <p>Nodes may appear in the file in any topological order (inputs interleaved with hidden nodes, say). Internally
+ * they are reordered to inputs, hidden nodes, outputs, each group in file order, and every node sums its incoming
+ * links in that internal order of their sources, whatever order the file lists the links in: the order
+ * {@code docs/net-format.md} specifies for re-implementations. Files written here already list nodes and links
+ * in that order.
+ *
+ * <p>Reading is strict, like configuration reading: an unknown key (outside {@code provenance}) is an error, so
+ * a misspelt key or a file from a newer writer is refused rather than half understood.
+ *
+ * <p>Immutable: the provenance is copied in and out.
+ *
+ * @param network    the network (gain 1 everywhere: any gains are folded here)
  * @param target     what the outputs represent
- * @param limbAxis   the limb's rest direction
+ * @param limbAxis   the limb's rest direction (normalised here)
  * @param constraint the constraint the network was trained on
  * @param provenance free-form metadata (resolved configuration, seed, fitness, metrics, ...)
  */
@@ -44,15 +59,43 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
 
     public static final String FORMAT = "evojoint-net";
     public static final int VERSION = 1;
-    private static final String[] COMPONENTS = {"w", "x", "y", "z"};
+    /** The quaternion components, in the order of the four inputs and of the four outputs. */
+    public static final List<String> COMPONENTS = List.of("w", "x", "y", "z");
     private static final JsonNodeFactory F = JsonNodeFactory.instance;
+    private static final Set<String> TOP_KEYS = Set.of("format", "version", "nodes", "links", "io", "constraint",
+            "provenance");
+    private static final Set<String> NODE_KEYS = Set.of("id", "role", "name", "activation", "bias");
+    private static final Set<String> LINK_KEYS = Set.of("from", "to", "weight");
+    private static final Set<String> IO_KEYS = Set.of("inputs", "outputs", "target", "limbAxis");
 
     public NetFile {
+        Objects.requireNonNull(target, "target");
+        Objects.requireNonNull(constraint, "constraint");
         network = network.foldGains();
         if (network.topology().inputCount() != 4 || network.topology().outputCount() != 4) {
             throw new IllegalArgumentException("evojoint nets have 4 inputs and 4 outputs");
         }
+        // directions are stored as given and normalised when read: normalising here makes write-then-read give
+        // an equal record (normalising is idempotent)
+        limbAxis = limbAxis.normalize();
+        constraint = normalized(constraint);
         provenance = provenance == null ? F.objectNode() : provenance.deepCopy();
+    }
+
+    /** The same constraint with unit directions; a degenerate one is refused here rather than when it is used. */
+    private static ConstraintConfig normalized(ConstraintConfig c) {
+        c.build(); // throws InvalidConstraintException (an IllegalArgumentException) for a degenerate constraint
+        if (c instanceof ConstraintConfig.Cone cone) {
+            return new ConstraintConfig.Cone(cone.center().normalize(), cone.radiusDeg());
+        }
+        ConstraintConfig.Polygon p = (ConstraintConfig.Polygon) c;
+        return new ConstraintConfig.Polygon(p.center().normalize(), p.vertices().stream().map(Vec3::normalize).toList());
+    }
+
+    /** A copy of the provenance (the record stays immutable). */
+    @Override
+    public ObjectNode provenance() {
+        return provenance.deepCopy();
     }
 
     /** The joint the network models. */
@@ -70,20 +113,22 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
         root.put("format", FORMAT);
         root.put("version", VERSION);
         ArrayNode nodes = root.putArray("nodes");
+        int firstOutput = t.nodeCount() - t.outputCount();
         for (int j = 0; j < t.nodeCount(); j++) {
             ObjectNode n = nodes.addObject();
             n.put("id", t.nodeId(j));
             n.put("role", t.role(j).label());
             if (j < t.inputCount()) {
-                n.put("name", COMPONENTS[j]);
+                n.put("name", COMPONENTS.get(j));
                 continue;
             }
-            if (t.role(j) == NodeRole.OUTPUT) {
-                n.put("name", COMPONENTS[j - (t.nodeCount() - t.outputCount())]);
+            if (j >= firstOutput) {
+                n.put("name", COMPONENTS.get(j - firstOutput));
             }
             n.put("activation", t.activation(j).label());
             n.put("bias", network.bias(j));
         }
+        // the topology keeps links sorted by (target, source), the summation order, so the file lists them so too
         ArrayNode links = root.putArray("links");
         for (int l = 0; l < t.linkCount(); l++) {
             ObjectNode o = links.addObject();
@@ -121,27 +166,56 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
         if (!root.isObject()) {
             throw new IllegalArgumentException("a net file is a JSON object");
         }
-        String format = root.path("format").asText(null);
-        if (!FORMAT.equals(format)) {
+        // format and version first: a file of another kind or version should say so, not list unknown keys
+        JsonNode format = root.get("format");
+        if (format == null || !format.isTextual() || !FORMAT.equals(format.asText())) {
             throw new IllegalArgumentException("not an evojoint net file (\"format\" is "
-                    + (format == null ? "missing" : "\"" + format + "\"") + ", expected \"" + FORMAT + "\")");
+                    + (format == null ? "missing" : format.toString()) + ", expected \"" + FORMAT + "\")");
         }
         JsonNode version = root.get("version");
         if (version == null || !version.isIntegralNumber()) {
-            throw new IllegalArgumentException("\"version\" must be an integer");
+            throw new IllegalArgumentException("\"version\" must be an integer, got "
+                    + (version == null ? "nothing" : version.toString()));
         }
-        if (version.asInt() != VERSION) {
+        // compare exactly: asInt() would read 4294967297 as 1
+        if (!version.canConvertToInt() || version.asInt() != VERSION) {
             throw new IllegalArgumentException("net format version " + version.asText() + " is not supported (this"
                     + " evojoint reads version " + VERSION + ")");
         }
-        JsonNode nodes = root.get("nodes"), links = root.get("links");
-        if (nodes == null || !nodes.isArray()) {
-            throw new IllegalArgumentException("\"nodes\" must be an array");
+        onlyKeys(root, "", TOP_KEYS);
+        Parsed net = network(array(root, "nodes"), array(root, "links"));
+        JsonNode io = root.get("io");
+        if (io == null || !io.isObject()) {
+            throw new IllegalArgumentException("\"io\" " + (io == null ? "is required" : "must be an object"));
         }
-        if (links == null || !links.isArray()) {
-            throw new IllegalArgumentException("\"links\" must be an array");
+        onlyKeys(io, "io.", IO_KEYS);
+        components(io.get("inputs"), "io.inputs");
+        components(io.get("outputs"), "io.outputs");
+        JsonNode targetNode = io.get("target");
+        TargetKind target = targetNode == null || !targetNode.isTextual() ? null
+                : TargetKind.fromLabel(targetNode.asText());
+        if (target == null) {
+            throw new IllegalArgumentException("io.target must be \"correction\" or \"corrected\", got "
+                    + (targetNode == null ? "nothing" : targetNode.toString()));
         }
-        // node order in the file, validated; then the internal order: inputs, hidden, outputs
+        RunConfig joint = joint(io.get("limbAxis"), root.get("constraint"));
+        JsonNode prov = root.get("provenance");
+        if (prov != null && !prov.isObject()) {
+            throw new IllegalArgumentException("\"provenance\" must be an object");
+        }
+        return new NetFile(Network.of(net.topology, net.params), target, joint.limbAxis(), joint.constraint(),
+                prov == null ? null : (ObjectNode) prov);
+    }
+
+    private record Parsed(Topology topology, double[] params) {
+    }
+
+    /**
+     * The network of the {@code nodes} and {@code links} arrays. Nodes are validated in file order; the internal
+     * order is inputs, hidden, outputs, each in file order. That order is topological whenever the file's is,
+     * because inputs receive no links and outputs feed only later outputs.
+     */
+    private static Parsed network(JsonNode nodes, JsonNode links) {
         int n = nodes.size();
         Map<Integer, Integer> position = new HashMap<>();
         NodeRole[] role = new NodeRole[n];
@@ -155,20 +229,27 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             if (!node.isObject()) {
                 throw new IllegalArgumentException(where + " must be an object");
             }
+            onlyKeys(node, where + ".", NODE_KEYS);
             JsonNode idNode = node.get("id");
-            if (idNode == null || !idNode.canConvertToInt() || !idNode.isIntegralNumber()) {
+            if (idNode == null || !idNode.isIntegralNumber() || !idNode.canConvertToInt()) {
                 throw new IllegalArgumentException(where + ".id must be an integer");
             }
             id[i] = idNode.asInt();
             if (position.put(id[i], i) != null) {
                 throw new IllegalArgumentException(where + ": node id " + id[i] + " is used twice");
             }
-            role[i] = NodeRole.fromLabel(node.path("role").asText(""));
+            JsonNode roleNode = node.get("role");
+            role[i] = roleNode == null || !roleNode.isTextual() ? null : NodeRole.fromLabel(roleNode.asText());
             if (role[i] == null) {
                 throw new IllegalArgumentException(where + ".role must be input, hidden or output");
             }
-            if (role[i] != NodeRole.INPUT) {
-                act[i] = Activation.fromLabel(node.path("activation").asText(""));
+            if (role[i] == NodeRole.INPUT) {
+                if (node.has("activation") || node.has("bias")) {
+                    throw new IllegalArgumentException(where + ": an input node has no activation or bias");
+                }
+            } else {
+                JsonNode a = node.get("activation");
+                act[i] = a == null || !a.isTextual() ? null : Activation.fromLabel(a.asText());
                 if (act[i] == null) {
                     throw new IllegalArgumentException(where + ".activation must be logistic, tanh or identity");
                 }
@@ -180,6 +261,8 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             throw new IllegalArgumentException("a net needs 4 input and 4 output nodes, got " + in.size() + " and "
                     + out.size());
         }
+        checkNames(nodes, in, "input");
+        checkNames(nodes, out, "output");
         List<Integer> order = new ArrayList<>(in);
         order.addAll(hid);
         order.addAll(out);
@@ -197,18 +280,19 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             if (!link.isObject()) {
                 throw new IllegalArgumentException(where + " must be an object");
             }
+            onlyKeys(link, where + ".", LINK_KEYS);
             int f = nodeRef(link.get("from"), position, where + ".from");
             int t = nodeRef(link.get("to"), position, where + ".to");
-            if (f >= t) {
-                throw new IllegalArgumentException(where + ": node " + id[f] + " -> " + id[t]
-                        + " does not go from an earlier node to a later one");
-            }
             if (role[t] == NodeRole.INPUT) {
                 throw new IllegalArgumentException(where + ": input node " + id[t] + " cannot receive a link");
             }
             if (role[f] == NodeRole.OUTPUT && role[t] != NodeRole.OUTPUT) {
-                throw new IllegalArgumentException(where + ": output node " + id[f] + " feeds a hidden node,"
-                        + " which evojoint nets do not allow (outputs may feed only later outputs)");
+                throw new IllegalArgumentException(where + ": output node " + id[f] + " feeds hidden node " + id[t]
+                        + ", which evojoint nets do not allow (outputs may feed only later outputs)");
+            }
+            if (f >= t) {
+                throw new IllegalArgumentException(where + ": link " + id[f] + " -> " + id[t] + " does not go from an"
+                        + " earlier node to a later one (nodes must be listed in a topological order)");
             }
             if (!seen.add(((long) f << 32) | t)) {
                 throw new IllegalArgumentException(where + ": link " + id[f] + " -> " + id[t] + " appears twice");
@@ -223,7 +307,7 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             iAct[k] = act[order.get(k)];
             iId[k] = id[order.get(k)];
         }
-        Topology top = new Topology(4, 4, iAct, null, iId, from, to);
+        Topology top = new Topology(4, 4, iAct, null, iId, from, to); // sorts the links by (target, source)
         double[] params = new double[top.parameterCount()];
         for (int l = 0; l < m; l++) {
             params[top.linkIndex(from[l], to[l])] = weight[l];
@@ -231,29 +315,69 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
         for (int k = 4; k < n; k++) {
             params[top.biasIndex(k)] = bias[order.get(k)];
         }
-        JsonNode io = root.get("io");
-        if (io == null || !io.isObject()) {
-            throw new IllegalArgumentException("\"io\" must be an object");
-        }
-        TargetKind target = TargetKind.fromLabel(io.path("target").asText(""));
-        if (target == null) {
-            throw new IllegalArgumentException("io.target must be \"correction\" or \"corrected\"");
-        }
-        JsonNode embedded = F.objectNode().set("limb", F.objectNode().set("axis", io.get("limbAxis")));
-        if (io.get("limbAxis") == null) {
+        return new Parsed(top, params);
+    }
+
+    /** Reads the limb axis and the constraint with the configuration reader, reporting keys as the file names them. */
+    private static RunConfig joint(JsonNode limbAxis, JsonNode constraint) {
+        if (limbAxis == null) {
             throw new IllegalArgumentException("io.limbAxis is required");
         }
-        ((ObjectNode) embedded).set("constraint", root.get("constraint"));
-        if (root.get("constraint") == null) {
+        if (constraint == null || constraint.isNull()) {
             throw new IllegalArgumentException("\"constraint\" is required");
         }
-        var rc = ConfigReader.fromJson(embedded);
-        JsonNode prov = root.get("provenance");
-        if (prov != null && !prov.isObject()) {
-            throw new IllegalArgumentException("\"provenance\" must be an object");
+        ObjectNode embedded = F.objectNode();
+        embedded.putObject("limb").set("axis", limbAxis);
+        embedded.set("constraint", constraint);
+        try {
+            return ConfigReader.fromJson(embedded);
+        } catch (ConfigException e) {
+            if (e.key().equals("limb.axis")) {
+                throw new IllegalArgumentException("io.limbAxis" + e.getMessage().substring("limb.axis".length()));
+            }
+            throw e;
         }
-        return new NetFile(Network.of(top, params), target, rc.limbAxis(), rc.constraint(),
-                prov == null ? null : (ObjectNode) prov);
+    }
+
+    private static JsonNode array(JsonNode root, String key) {
+        JsonNode v = root.get(key);
+        if (v == null || !v.isArray()) {
+            throw new IllegalArgumentException("\"" + key + "\" " + (v == null ? "is required" : "must be an array"));
+        }
+        return v;
+    }
+
+    /** Optional {@code ["w", "x", "y", "z"]}: the only component order evojoint nets have. */
+    private static void components(JsonNode v, String where) {
+        if (v == null) {
+            return;
+        }
+        ArrayNode expected = F.arrayNode();
+        COMPONENTS.forEach(expected::add);
+        if (!v.equals(expected)) {
+            throw new IllegalArgumentException(where + " must be [\"w\", \"x\", \"y\", \"z\"], got " + v);
+        }
+    }
+
+    /** The optional names of the inputs (outputs), in node order, must be w, x, y, z. */
+    private static void checkNames(JsonNode nodes, List<Integer> group, String kind) {
+        for (int k = 0; k < group.size(); k++) {
+            JsonNode name = nodes.get(group.get(k)).get("name");
+            if (name != null && !name.asText().equals(COMPONENTS.get(k))) {
+                throw new IllegalArgumentException("nodes[" + group.get(k) + "]: the " + kind + " nodes in node order"
+                        + " are w, x, y, z, so this one is \"" + COMPONENTS.get(k) + "\", but its name is " + name);
+            }
+        }
+    }
+
+    private static void onlyKeys(JsonNode object, String prefix, Set<String> allowed) {
+        for (Iterator<String> it = object.fieldNames(); it.hasNext(); ) {
+            String k = it.next();
+            if (!allowed.contains(k)) {
+                throw new IllegalArgumentException(prefix + k + ": unknown key (allowed here: "
+                        + String.join(", ", allowed.stream().sorted().toList()) + ")");
+            }
+        }
     }
 
     private static int nodeRef(JsonNode v, Map<Integer, Integer> position, String where) {
@@ -269,7 +393,8 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
 
     private static double finite(JsonNode v, String where) {
         if (v == null || !v.isNumber() || !Double.isFinite(v.asDouble())) {
-            throw new IllegalArgumentException(where + " must be a finite number");
+            throw new IllegalArgumentException(where + " must be a finite number, got "
+                    + (v == null ? "nothing" : v.toString()));
         }
         return v.asDouble();
     }

@@ -62,18 +62,15 @@ public final class Metrics {
             }
             unitOrIdentity(o);
             double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
-            double turn;
+            networkCorrected(o, qw, qx, qy, qz, target, net);
             if (target == TargetKind.CORRECTION) {
-                QuaternionArrays.multiply(o[0], o[1], o[2], o[3], qw, qx, qy, qz, net, 0);
                 QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], qw, qx, qy, qz, ideal, 0);
-                turn = 2 * Math.atan2(Math.sqrt(o[1] * o[1] + o[2] * o[2] + o[3] * o[3]), Math.abs(o[0]));
             } else {
-                System.arraycopy(o, 0, net, 0, 4);
                 for (int c = 0; c < 4; c++) {
                     ideal[c] = tg[c][i];
                 }
-                turn = QuaternionArrays.geodesicAngle(o[0], o[1], o[2], o[3], qw, qx, qy, qz);
             }
+            double turn = turn(o, qw, qx, qy, qz, target);
             QuaternionArrays.rotate(net[0], net[1], net[2], net[3], limbAxis.x(), limbAxis.y(), limbAxis.z(), eNet, 0);
             QuaternionArrays.rotate(ideal[0], ideal[1], ideal[2], ideal[3], limbAxis.x(), limbAxis.y(), limbAxis.z(),
                     eIdeal, 0);
@@ -101,6 +98,32 @@ public final class Metrics {
         double sse = sse(outputs, tg, n);
         return new ErrorReport(n, sse, n == 0 ? Double.NaN : sse / (4.0 * n), n == 0 ? Double.NaN : sumPy / n,
                 maxPy, n == 0 ? Double.NaN : sumAng / n, maxAng, thresholdDeg, new Confusion(tp, fp, tn, fn));
+    }
+
+    /**
+     * Writes to {@code out[0..3]} the network-corrected orientation for the unit output {@code o} (see
+     * {@link #unitOrIdentity}) and the input {@code q}: {@code o q} for target {@code correction}, {@code o} for
+     * {@code corrected}. The single-query path uses it too, so both apply a network the same way.
+     */
+    public static void networkCorrected(double[] o, double qw, double qx, double qy, double qz, TargetKind target,
+                                        double[] out) {
+        if (target == TargetKind.CORRECTION) {
+            QuaternionArrays.multiply(o[0], o[1], o[2], o[3], qw, qx, qy, qz, out, 0);
+        } else {
+            System.arraycopy(o, 0, out, 0, 4);
+        }
+    }
+
+    /**
+     * The angle in radians by which the network's correction turns, for the unit output {@code o} and input
+     * {@code q}: the rotation angle of {@code o} (target {@code correction}) or the angle between {@code o} and
+     * {@code q} (target {@code corrected}). Above the threshold the network classifies the input invalid.
+     */
+    public static double turn(double[] o, double qw, double qx, double qy, double qz, TargetKind target) {
+        if (target == TargetKind.CORRECTION) {
+            return 2 * Math.atan2(Math.sqrt(o[1] * o[1] + o[2] * o[2] + o[3] * o[3]), Math.abs(o[0]));
+        }
+        return QuaternionArrays.geodesicAngle(o[0], o[1], o[2], o[3], qw, qx, qy, qz);
     }
 
     /** Normalises {@code o} in place; a zero or non-finite quaternion becomes the identity. */

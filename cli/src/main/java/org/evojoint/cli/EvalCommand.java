@@ -1,0 +1,93 @@
+package org.evojoint.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.EnumMap;
+import java.util.Map;
+import java.util.concurrent.Callable;
+
+import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.DatasetCsv;
+import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.Split;
+import org.evojoint.io.Json;
+import org.evojoint.io.NetFile;
+import org.evojoint.metrics.ErrorReport;
+import org.evojoint.metrics.Metrics;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code evojoint eval NET.json --data FILE.csv}: a network's metrics on every non-empty split of a dataset. */
+@Command(name = "eval", mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Evaluate a network file on every non-empty split of a dataset CSV: SSE, MSE, Pythagorean and"
+                + " angular errors, and the network as a validity classifier (see docs/datasets.md).")
+final class EvalCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "NET.json", description = "Network file (see docs/net-format.md).")
+    Path net;
+
+    @Option(names = {"-d", "--data"}, required = true, paramLabel = "FILE.csv",
+            description = "Dataset file written by 'evojoint dataset'.")
+    Path data;
+
+    @Option(names = {"-o", "--out"}, paramLabel = "OUT.csv",
+            description = "Also write the raw network outputs, one row per pattern in file order.")
+    Path out;
+
+    @Option(names = {"-f", "--force"}, description = "Replace OUT.csv if it exists.")
+    boolean force;
+
+    @Option(names = "--threshold", paramLabel = "DEG", defaultValue = "" + Metrics.DEFAULT_THRESHOLD_DEG,
+            description = "Turn in degrees above which the network counts as classifying a pattern invalid"
+                    + " (default: ${DEFAULT-VALUE}).")
+    double thresholdDeg;
+
+    @Option(names = "--json", description = "Print the metrics as JSON, keyed by split.")
+    boolean json;
+
+    @Override
+    public Integer call() {
+        if (!(thresholdDeg >= 0 && thresholdDeg <= 180)) {
+            throw new CliException(ExitCodes.USAGE, "--threshold must be in [0, 180] degrees, got " + thresholdDeg);
+        }
+        NetFile nf = NetFile.read(net);
+        if (out != null) {
+            Outputs.checkFile(out, force); // before reading a possibly large dataset
+        }
+        DatasetCsv.FileOrder file = DatasetCsv.readWithOrder(data);
+        Dataset dataset = file.dataset();
+        Map<Split, double[][]> outputs = new EnumMap<>(Split.class);
+        Map<Split, ErrorReport> reports = new EnumMap<>(Split.class);
+        for (Split s : Split.values()) {
+            PatternSet set = dataset.split(s);
+            if (!set.isEmpty()) {
+                double[][] o = nf.network().forward(set.inputs(), set.size());
+                outputs.put(s, o);
+                reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.limbAxis(), thresholdDeg));
+            }
+        }
+        if (reports.isEmpty()) {
+            throw new CliException(ExitCodes.BAD_INPUT, data + ": the file has no patterns");
+        }
+        if (out != null) {
+            NetOutputsCsv.write(out, file, outputs);
+        }
+        PrintWriter w = spec.commandLine().getOut();
+        if (json) {
+            w.print(Json.write(EvalReport.json(reports)));
+        } else {
+            EvalReport.print(w, "evaluation of " + net + " on " + data, nf, reports);
+            if (out != null) {
+                w.println("wrote " + out);
+            }
+        }
+        return ExitCodes.OK;
+    }
+}

@@ -1,0 +1,206 @@
+package org.evojoint.io;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.concurrent.TimeUnit;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.evojoint.network.Network;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * docs/net-format.md is right: its example loads and gives the outputs it lists, and its Python evaluator agrees
+ * with evojoint bit for bit on random networks with every kind of link, folded gains, and nodes listed in other
+ * topological orders. The Python part needs {@code python3} and is skipped without it.
+ */
+class NetFormatDocTest {
+
+    @TempDir
+    static Path dir;
+
+    static String doc;
+
+    @BeforeAll
+    static void readTheDocument() throws IOException {
+        for (Path p = Path.of("").toAbsolutePath(); p != null; p = p.getParent()) {
+            Path d = p.resolve("docs").resolve("net-format.md");
+            if (Files.exists(d) && Files.exists(p.resolve("pom.xml"))) {
+                doc = Files.readString(d);
+                return;
+            }
+        }
+        throw new IllegalStateException("no docs/net-format.md above " + Path.of("").toAbsolutePath());
+    }
+
+    /** The first code block in {@code language} that contains {@code marker}. */
+    private static String block(String language, String marker) {
+        Matcher m = Pattern.compile("```" + language + "\\n(.*?)```", Pattern.DOTALL).matcher(doc);
+        while (m.find()) {
+            if (m.group(1).contains(marker)) {
+                return m.group(1);
+            }
+        }
+        throw new AssertionError("no ```" + language + " block containing " + marker + " in net-format.md");
+    }
+
+    private static String example() {
+        return block("json", "\"provenance\": {\"createdBy\"");
+    }
+
+    /** The example's input and its listed outputs, from the text after the example. */
+    private static double[][] exampleCase() {
+        Matcher q = Pattern.compile("For `q = \\(([^)]*)\\)`").matcher(doc);
+        Matcher out = Pattern.compile("(?m)^    (\\S+ \\S+ \\S+ \\S+)$").matcher(doc);
+        assertThat(q.find() && out.find()).isTrue();
+        return new double[][] {numbers(q.group(1).split(",\\s*")), numbers(out.group(1).split(" "))};
+    }
+
+    private static double[] numbers(String[] s) {
+        double[] d = new double[s.length];
+        for (int i = 0; i < s.length; i++) {
+            d[i] = Double.parseDouble(s[i]);
+        }
+        return d;
+    }
+
+    @Test
+    void theExampleLoadsAndGivesTheListedOutputs() throws Exception {
+        Path f = Files.writeString(dir.resolve("example.json"), example());
+        double[][] c = exampleCase();
+
+        NetFile net = NetFile.read(f);
+        double[] out = new double[4];
+        net.network().newQuery().evaluate(c[0], 0, out, 0);
+
+        assertThat(net.network().topology().hiddenCount()).isEqualTo(1);
+        assertThat(out).containsExactly(c[1]);
+    }
+
+    @Test
+    void thePythonEvaluatorAgreesBitForBit() throws Exception {
+        assumeTrue(python3Available(), "python3 is not installed");
+        Path script = Files.writeString(dir.resolve("evojoint_net.py"), block("python", "def evaluate"));
+        SplittableRandom rnd = new SplittableRandom(2026);
+        List<ObjectNode> docs = new ArrayList<>();
+        docs.add((ObjectNode) Json.parse(example()));
+        docs.add(RandomNets.file(RandomNets.everyFeature(rnd), rnd).toJson());
+        for (int k = 0; k < 12; k++) {
+            Network net = RandomNets.network(rnd, rnd.nextInt(9), rnd.nextDouble(0.2, 0.9), k % 3 == 0 ? 30 : 2, true);
+            ObjectNode written = RandomNets.file(net, rnd).toJson();
+            docs.add(written);
+            docs.add(RandomNets.shuffleLinks(RandomNets.interleaveInputs(written, rnd), rnd));
+            docs.add(RandomNets.anyTopologicalOrder(written, rnd));
+        }
+        int n = 300;
+        double[][] in = RandomNets.inputs(rnd, n);
+        List<Path> files = new ArrayList<>();
+        for (int d = 0; d < docs.size(); d++) {
+            files.add(Files.writeString(dir.resolve("net" + d + ".json"), Json.write(docs.get(d))));
+        }
+        List<double[][]> python = python(script, files, in);
+        int compared = 0;
+        double maxDiff = 0;
+        for (int d = 0; d < docs.size(); d++) {
+            double[][] java = NetFile.read(files.get(d)).network().forward(in, n);
+            for (int c = 0; c < 4; c++) {
+                for (int i = 0; i < n; i++) {
+                    maxDiff = Math.max(maxDiff, Math.abs(java[c][i] - python.get(d)[c][i]));
+                    compared++;
+                }
+            }
+            assertThat(python.get(d)).as("net %d: Python and Java outputs (largest difference so far %s)", d, maxDiff)
+                    .isEqualTo(java);
+        }
+        System.out.printf("net-format.md Python evaluator: %d outputs of %d nets, largest difference %s%n",
+                compared, docs.size(), maxDiff);
+    }
+
+    @Test
+    void thePythonScriptRunsAsDocumented() throws Exception {
+        assumeTrue(python3Available(), "python3 is not installed");
+        Path script = Files.writeString(dir.resolve("evojoint_net.py"), block("python", "def evaluate"));
+        Path net = Files.writeString(dir.resolve("example.json"), example());
+        double[][] c = exampleCase();
+
+        String out = run(List.of("python3", script.toString(), net.toString()),
+                c[0][0] + " " + c[0][1] + " " + c[0][2] + " " + c[0][3] + "\n");
+
+        assertThat(numbers(out.strip().split(" "))).containsExactly(c[1]);
+    }
+
+    private static boolean python3Available() {
+        try {
+            Process p = new ProcessBuilder("python3", "--version").redirectErrorStream(true).start();
+            p.getInputStream().readAllBytes();
+            return p.waitFor(30, TimeUnit.SECONDS) && p.exitValue() == 0;
+        } catch (IOException e) {
+            return false;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return false;
+        }
+    }
+
+    /**
+     * Evaluates every net with the documented {@code load} and {@code evaluate}, in one Python process (starting
+     * one per net would take most of the test's time); outputs component-major, one array per net.
+     */
+    private static List<double[][]> python(Path script, List<Path> nets, double[][] in) throws Exception {
+        int n = in[0].length;
+        StringBuilder lines = new StringBuilder();
+        for (int i = 0; i < n; i++) {
+            lines.append(in[0][i]).append(' ').append(in[1][i]).append(' ').append(in[2][i]).append(' ')
+                    .append(in[3][i]).append('\n');
+        }
+        String driver = String.join("\n",
+                "import sys",
+                "sys.path.insert(0, sys.argv[1])",
+                "import evojoint_net",
+                "qs = [[float(c) for c in l.split()] for l in sys.stdin if l.strip()]",
+                "for path in sys.argv[2:]:",
+                "    net = evojoint_net.load(path)",
+                "    for q in qs:",
+                "        print(' '.join(repr(v) for v in evojoint_net.evaluate(net, q)))",
+                "");
+        List<String> command = new ArrayList<>(List.of("python3", "-c", driver, script.getParent().toString()));
+        nets.forEach(p -> command.add(p.toString()));
+        List<String> rows = run(command, lines.toString()).lines().toList();
+        assertThat(rows).hasSize(n * nets.size());
+        List<double[][]> out = new ArrayList<>();
+        for (int d = 0; d < nets.size(); d++) {
+            double[][] o = new double[4][n];
+            for (int i = 0; i < n; i++) {
+                double[] v = numbers(rows.get(d * n + i).split(" "));
+                for (int c = 0; c < 4; c++) {
+                    o[c][i] = v[c];
+                }
+            }
+            out.add(o);
+        }
+        return out;
+    }
+
+    /** Runs {@code command} with {@code input} on stdin; its stdout. */
+    private static String run(List<String> command, String input) throws Exception {
+        Path in = Files.writeString(dir.resolve("stdin.txt"), input);
+        Process p = new ProcessBuilder(command).redirectInput(in.toFile())
+                .redirectError(ProcessBuilder.Redirect.INHERIT).start();
+        String text = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertThat(p.waitFor(120, TimeUnit.SECONDS)).isTrue();
+        assertThat(p.exitValue()).as("exit code of %s", command.get(0)).isZero();
+        return text;
+    }
+}
