@@ -44,6 +44,24 @@ public class ActivationVariants {
         return r;
     }
 
+    static double exp7(double x) {
+        double t = x * 0x1p-7;
+        double t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+        double a0 = 1 + t, a1 = 1.0 / 2 + t * (1.0 / 6), a2 = 1.0 / 24 + t * (1.0 / 120), a3 = 1.0 / 720 + t * (1.0 / 5040);
+        double a4 = 1.0 / 40320 + t * (1.0 / 362880), a5 = 1.0 / 3628800 + t * (1.0 / 39916800);
+        double r = ((a0 + t2 * a1) + t4 * (a2 + t2 * a3)) + t8 * (a4 + t2 * a5);
+        r *= r; r *= r; r *= r; r *= r; r *= r; r *= r; r *= r;
+        return r;
+    }
+
+    @Benchmark
+    public double[] exp7Min() {
+        for (int p = 0; p < m; p++) {
+            z[p] = 1 / (1 + exp7(-Math.min(40, y[p])));
+        }
+        return z;
+    }
+
     @Benchmark
     public double[] hornerClamp() {
         for (int p = 0; p < m; p++) {

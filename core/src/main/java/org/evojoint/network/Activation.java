@@ -17,9 +17,9 @@ public enum Activation {
     /** {@code x}. */
     IDENTITY("identity");
 
-    /** Inputs beyond which the logistic is 0 or 1 to double precision (|x| > 40: e^-40 = 4e-18). */
+    /** Inputs above which the logistic is 1 to double precision (e^-40 = 4e-18). */
     static final double LOGISTIC_CLAMP = 40;
-    /** Inputs beyond which tanh is -1 or 1 to double precision. */
+    /** Inputs below which tanh is -1 to double precision. */
     static final double TANH_CLAMP = 20;
 
     private final String label;
@@ -60,20 +60,25 @@ public enum Activation {
         }
     }
 
+    /**
+     * {@code 1 / (1 + e^-x)}. Inputs above 40 are clamped to 40 (the result is 1 to double precision there), which
+     * keeps {@link #exp}'s argument in its accurate range; below, the exponential overflows to infinity and the
+     * result is the exact limit 0.
+     */
     static double logistic(double x) {
-        double c = Math.max(-LOGISTIC_CLAMP, Math.min(LOGISTIC_CLAMP, x));
-        return 1 / (1 + exp(-c));
+        return 1 / (1 + exp(-Math.min(LOGISTIC_CLAMP, x)));
     }
 
+    /** {@code 1 - 2 / (1 + e^2x)}, with inputs below -20 clamped to -20 for the same reason. */
     static double tanh(double x) {
-        double c = Math.max(-TANH_CLAMP, Math.min(TANH_CLAMP, x));
-        return 1 - 2 / (1 + exp(2 * c));
+        return 1 - 2 / (1 + exp(2 * Math.max(-TANH_CLAMP, x)));
     }
 
     /**
-     * {@code e^x} for {@code |x| <= 40}: {@code (e^(x/1024))^1024}, the inner exponential by its degree-7 Taylor
-     * polynomial (error below 1e-16 for |x/1024| < 0.04), then ten squarings; relative error about 1e-13.
-     * Callers clamp the argument.
+     * {@code e^x}: {@code (e^(x/1024))^1024}, the inner exponential by its degree-7 Taylor polynomial (error below
+     * 1e-16 for |x/1024| < 0.04), then ten squarings; relative error below 3e-13 for |x| <= 40. Above 40 the
+     * error grows slowly (1e-9 at 100) until the result overflows to infinity near 727; below -40 the polynomial
+     * eventually changes sign, which is why callers clamp that side.
      */
     static double exp(double x) {
         double t = x * 0x1p-10;

@@ -133,34 +133,84 @@ public final class BatchKernel {
         for (int j = inputs; j < nodes; j++) {
             double[] y = act[j];
             double b = params[links + j - inputs];
-            for (int p = 0; p < m; p++) {
-                y[p] = b;
+            int first = inStart[j], last = inStart[j + 1] - 1;
+            int k = kind[j];
+            double g = gain[j];
+            if (first > last) { // no incoming links: a constant node
+                double v = Activation.values()[k].apply(g * b);
+                for (int p = 0; p < m; p++) {
+                    y[p] = v;
+                }
+                continue;
             }
-            for (int l = inStart[j], end = inStart[j + 1]; l < end; l++) {
+            // the bias and the first link in one pass, the last link fused with the activation: the same sums,
+            // in the same order, as bias-then-every-link, with two passes over the tile saved
+            double w0 = params[first];
+            double[] x0 = act[from[first]];
+            if (first == last) {
+                activate(y, x0, b, w0, m, k, g, true);
+                continue;
+            }
+            for (int p = 0; p < m; p++) {
+                y[p] = b + w0 * x0[p];
+            }
+            for (int l = first + 1; l < last; l++) {
                 double w = params[l];
                 double[] x = act[from[l]];
                 for (int p = 0; p < m; p++) {
                     y[p] += w * x[p];
                 }
             }
-            activate(y, m, kind[j], gain[j]);
+            activate(y, act[from[last]], 0, params[last], m, k, g, false);
         }
     }
 
-    private static void activate(double[] y, int m, int kind, double g) {
+    /**
+     * {@code y = f(g s)} with {@code s = y + w x} (or {@code s = b + w x} when {@code fresh}).
+     *
+     * <p>The clamps are one-sided on purpose: {@link Activation#exp} only misbehaves for large negative
+     * arguments (its polynomial changes sign), which the logistic meets for large positive inputs and tanh for
+     * large negative ones; on the other side the exponential overflows to infinity and the formula gives the
+     * exact limit. One {@code Math.min} costs half of a two-sided clamp in a vectorised loop.
+     */
+    private static void activate(double[] y, double[] x, double b, double w, int m, int kind, double g, boolean fresh) {
         if (kind == 0) {
-            for (int p = 0; p < m; p++) {
-                double x = Math.max(-Activation.LOGISTIC_CLAMP, Math.min(Activation.LOGISTIC_CLAMP, g * y[p]));
-                y[p] = 1 / (1 + Activation.exp(-x));
+            if (fresh) {
+                for (int p = 0; p < m; p++) {
+                    y[p] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g * (b + w * x[p]))));
+                }
+            } else {
+                for (int p = 0; p < m; p++) {
+                    y[p] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g * (y[p] + w * x[p]))));
+                }
             }
         } else if (kind == 1) {
-            for (int p = 0; p < m; p++) {
-                double x = Math.max(-Activation.TANH_CLAMP, Math.min(Activation.TANH_CLAMP, g * y[p]));
-                y[p] = 1 - 2 / (1 + Activation.exp(2 * x));
+            if (fresh) {
+                for (int p = 0; p < m; p++) {
+                    y[p] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g * (b + w * x[p]))));
+                }
+            } else {
+                for (int p = 0; p < m; p++) {
+                    y[p] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g * (y[p] + w * x[p]))));
+                }
             }
         } else if (g != 1) {
+            if (fresh) {
+                for (int p = 0; p < m; p++) {
+                    y[p] = g * (b + w * x[p]);
+                }
+            } else {
+                for (int p = 0; p < m; p++) {
+                    y[p] = g * (y[p] + w * x[p]);
+                }
+            }
+        } else if (fresh) {
             for (int p = 0; p < m; p++) {
-                y[p] = g * y[p];
+                y[p] = b + w * x[p];
+            }
+        } else {
+            for (int p = 0; p < m; p++) {
+                y[p] += w * x[p];
             }
         }
     }
@@ -180,22 +230,30 @@ public final class BatchKernel {
         for (int j = nodes - 1; j >= inputs; j--) {
             double[] d = delta[j], y = act[j];
             double g = gain[j];
+            double[] gb = acc[links + j - inputs];
+            // the activation's derivative and the bias gradient in one pass
             if (kind[j] == 0) {
                 for (int p = 0; p < m; p++) {
-                    d[p] *= g * (y[p] * (1 - y[p]));
+                    double dp = d[p] * (g * (y[p] * (1 - y[p])));
+                    d[p] = dp;
+                    gb[p] += dp;
                 }
             } else if (kind[j] == 1) {
                 for (int p = 0; p < m; p++) {
-                    d[p] *= g * (1 - y[p] * y[p]);
+                    double dp = d[p] * (g * (1 - y[p] * y[p]));
+                    d[p] = dp;
+                    gb[p] += dp;
                 }
             } else if (g != 1) {
                 for (int p = 0; p < m; p++) {
-                    d[p] *= g;
+                    double dp = d[p] * g;
+                    d[p] = dp;
+                    gb[p] += dp;
                 }
-            }
-            double[] gb = acc[links + j - inputs];
-            for (int p = 0; p < m; p++) {
-                gb[p] += d[p];
+            } else {
+                for (int p = 0; p < m; p++) {
+                    gb[p] += d[p];
+                }
             }
             for (int l = inStart[j], end = inStart[j + 1]; l < end; l++) {
                 int s = from[l];

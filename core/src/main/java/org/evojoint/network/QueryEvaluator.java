@@ -57,11 +57,9 @@ public final class QueryEvaluator {
             int k = kind[j];
             double x = gain[j] * s;
             if (k == 0) {
-                x = Math.max(-Activation.LOGISTIC_CLAMP, Math.min(Activation.LOGISTIC_CLAMP, x));
-                v[j] = 1 / (1 + Activation.exp(-x));
+                v[j] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, x)));
             } else if (k == 1) {
-                x = Math.max(-Activation.TANH_CLAMP, Math.min(Activation.TANH_CLAMP, x));
-                v[j] = 1 - 2 / (1 + Activation.exp(2 * x));
+                v[j] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, x)));
             } else {
                 v[j] = gain[j] == 1 ? s : x;
             }
