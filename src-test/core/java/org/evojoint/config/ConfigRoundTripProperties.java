@@ -10,9 +10,15 @@ import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.network.Activation;
 import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.Vec3;
+import org.evojoint.testing.EvolutionConfigs;
 import org.evojoint.testing.Samples;
+import org.evojoint.training.RpropSettings;
+import org.evojoint.training.RpropVariant;
+import org.evojoint.training.StopMeasure;
+import org.evojoint.training.WeightInit;
 
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
@@ -23,7 +29,7 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
 
-/** {@code read(write(c))} equals {@code c}, for cones, polygons and every dataset option. */
+/** {@code read(write(c))} equals {@code c}, for cones, polygons and every dataset, evolution and training option. */
 class ConfigRoundTripProperties {
 
     @Property(tries = 300, seed = "20260101")
@@ -59,9 +65,98 @@ class ConfigRoundTripProperties {
     @Provide
     Arbitrary<RunConfig> configs() {
         Arbitrary<Vec3> axis = directions();
-        return Combinators.combine(names(), names(), axis, constraints(), datasets())
-                .as((name, description, a, constraint, dataset) -> new RunConfig(name, description, a,
-                        constraint, dataset));
+        return Combinators.combine(names(), names(), axis, constraints(), datasets(), evolutionAndTraining())
+                .as((name, description, a, constraint, dataset, et) -> new RunConfig(name, description, a,
+                        constraint, dataset, (EvolutionConfig) et[0], (TrainingConfig) et[1]));
+    }
+
+    @Example
+    void writerSpellsOutEvolutionAndTrainingDefaults() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}");
+
+        String json = ConfigWriter.toJsonString(c);
+
+        assertThat(json).contains("\"maxHidden\" : 20", "\"generations\" : 50", "\"population\" : 20",
+                "\"regularizationWeight\" : 0.01", "\"mutationRate\" : null", "\"algorithm\" : \"irprop+\"",
+                "\"initialStep\" : 0.1", "\"stopError\" : 0.001", "\"maxEpochs\" : 500",
+                "\"activations\" : [ \"logistic\", \"tanh\", \"identity\" ]");
+        assertThat(ConfigReader.parse(json)).isEqualTo(c);
+    }
+
+    /** A training section and an evolution section consistent with it (minEpochs <= maxEpochs). */
+    private static Arbitrary<Object[]> evolutionAndTraining() {
+        return trainings().flatMap(t -> evolutions(t.maxEpochs()).map(e -> new Object[] {e, t}));
+    }
+
+    private static Arbitrary<TrainingConfig> trainings() {
+        // log-uniform steps with minStep <= initialStep <= maxStep, all within the readable ranges
+        Arbitrary<double[]> steps = Combinators.combine(fullDoubles(-11.9, 5.9), fullDoubles(0, 20), fullDoubles(0, 8))
+                .as((e, down, up) -> {
+                    double init = Math.pow(10, e);
+                    return new double[] {init * Math.pow(10, -down), init, Math.min(1e6, init * Math.pow(10, up))};
+                });
+        return Builders.withBuilder(() -> new Object[9])
+                .use(Arbitraries.of(RpropVariant.class)).in((a, v) -> { a[0] = v; return a; })
+                .use(fullDoubles(1, 100).filter(x -> x > 1)).in((a, v) -> { a[1] = v; return a; })
+                .use(fullDoubles(0, 1).filter(x -> x > 0)).in((a, v) -> { a[2] = v; return a; })
+                .use(steps).in((a, v) -> { a[3] = v; return a; })
+                .use(Arbitraries.integers().between(1, 10_000_000)).in((a, v) -> { a[4] = v; return a; })
+                .use(Arbitraries.oneOf(fullDoubles(0, 10), Arbitraries.of(0.0, 1e300))).in((a, v) -> { a[5] = v; return a; })
+                .use(Arbitraries.of(StopMeasure.class)).in((a, v) -> { a[6] = v; return a; })
+                .use(Arbitraries.of(WeightInit.UNIFORM, WeightInit.FAN_IN)).in((a, v) -> { a[7] = v; return a; })
+                .use(Combinators.combine(fullDoubles(0, 1000), Arbitraries.integers().between(0, 1000))
+                        .as((r, h) -> new Object[] {r, h})).in((a, v) -> { a[8] = v; return a; })
+                .build(a -> {
+                    double[] st = (double[]) a[3];
+                    Object[] rh = (Object[]) a[8];
+                    return new TrainingConfig(new RpropSettings((RpropVariant) a[0], (double) a[1], (double) a[2],
+                            st[1], st[0], st[2]), (int) a[4], (double) a[5], (StopMeasure) a[6], (String) a[7],
+                            (double) rh[0], (int) rh[1]);
+                });
+    }
+
+    private static Arbitrary<EvolutionConfig> evolutions(int maxEpochs) {
+        Arbitrary<Double> unit = Arbitraries.oneOf(fullDoubles(0, 1), Arbitraries.of(0.0, 1.0));
+        return Builders.withBuilder(EvolutionConfigs::defaults)
+                .use(Arbitraries.integers().between(1, 1_000_000)).in((b, v) -> { b.generations = v; return b; })
+                .use(Arbitraries.integers().between(2, 100_000)).in((b, v) -> { b.population = v; return b; })
+                .use(Arbitraries.integers().between(0, 1000)).in((b, v) -> { b.maxHidden = v; return b; })
+                .use(Arbitraries.of(EvolutionConfig.CONNECTIVITIES)).in((b, v) -> { b.connectivity = v; return b; })
+                .use(Arbitraries.of(true, false).list().ofSize(7)).in((b, v) -> {
+                    b.evolveLinks = v.get(0);
+                    b.evolveHidden = v.get(1);
+                    b.evolveEpochs = v.get(2);
+                    b.evolveInitialStep = v.get(3);
+                    b.evolveActivations = v.get(4);
+                    b.evolveTemplates = v.get(5);
+                    b.lamarckian = v.get(6);
+                    return b;
+                })
+                .use(Arbitraries.of(Activation.class).list().uniqueElements().ofMinSize(1).ofMaxSize(3))
+                .in((b, v) -> { b.activations = v; return b; })
+                .use(Arbitraries.of(Activation.class).list().ofSize(2)).in((b, v) -> {
+                    b.hiddenActivation = v.get(0);
+                    b.outputActivation = v.get(1);
+                    return b;
+                })
+                .use(unit.list().ofSize(4)).in((b, v) -> {
+                    b.regularizationWeight = v.get(0);
+                    b.crossoverRate = v.get(1);
+                    b.initialDensity = v.get(2);
+                    b.winProbability = v.get(3) == 0 ? 1 : v.get(3);
+                    return b;
+                })
+                .use(Arbitraries.oneOf(Arbitraries.just(Double.NaN), unit)).in((b, v) -> { b.mutationRate = v; return b; })
+                // population is set above: tournament size in [1, population], elitism in [0, population - 1]
+                .use(fullDoubles(0, 1).list().ofSize(3)).in((b, v) -> {
+                    b.tournamentSize = 1 + (int) (v.get(0) * b.population);
+                    b.elitism = (int) (v.get(1) * b.population);
+                    b.minEpochs = (int) Math.round(v.get(2) * maxEpochs);
+                    return b;
+                })
+                .use(Arbitraries.integers().between(1, 20)).in((b, v) -> { b.epochBits = v; return b; })
+                .use(Arbitraries.longs()).in((b, v) -> { b.seed = v; return b; })
+                .build(EvolutionConfigs::build);
     }
 
     /** Doubles in [lo, hi) with all 53 bits random (jqwik's own doubles have a decimal scale). */

@@ -100,7 +100,7 @@ public final class GeneticAlgorithm {
             throws InterruptedException {
         EvolutionState s = state == null ? start(executor, listener) : state;
         while (s.generation() + 1 < evo.generations()) {
-            if (Thread.currentThread().isInterrupted()) {
+            if (Thread.interrupted()) { // consumed, as by every method that throws InterruptedException
                 throw new InterruptedException();
             }
             s = next(s, executor, listener);

@@ -179,6 +179,9 @@ public final class GenomeLayout {
     public Activation activation(BitGenome g, int j) {
         List<Activation> templates = evo.activations();
         if (nodeGeneStart[j] < 0) {
+            if (evo.evolveActivations()) {
+                return templates.get(0); // a single template: a 0-bit gene, v = 0
+            }
             return isHidden(j) ? evo.hiddenActivation() : evo.outputActivation();
         }
         int v = g.bits(nodeGeneStart[j], nodeGeneBits[j]);
