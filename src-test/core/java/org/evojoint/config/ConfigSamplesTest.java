@@ -45,13 +45,13 @@ class ConfigSamplesTest {
         assertThat(c.constraint()).isInstanceOf(ConstraintConfig.Polygon.class);
         ConstraintConfig.Polygon p = (ConstraintConfig.Polygon) c.constraint();
         assertThat(p.center()).isEqualTo(Vec3.Y);
-        assertThat(p.vertices()).hasSize(10);
+        assertThat(p.vertices()).hasSize(16);
         for (Vec3 v : p.vertices()) {
             assertThat(v.norm()).isCloseTo(1, within(1e-15));
         }
         // the first vertex as written, already unit to 10 digits
-        assertThat(p.vertices().get(0).x()).isCloseTo(0.9961946981, within(1e-9));
-        assertThat(p.vertices().get(0).y()).isCloseTo(-0.0871557427, within(1e-9));
+        assertThat(p.vertices().get(0).x()).isCloseTo(0.984807753, within(1e-9));
+        assertThat(p.vertices().get(0).y()).isCloseTo(-0.1736481777, within(1e-9));
         assertThat(p.vertices().get(0).z()).isEqualTo(0.0);
         assertThat(c.joint().constraint()).isInstanceOf(PolygonConstraint.class);
         assertThat(c.joint().constraint().contains(Vec3.Y)).isTrue();

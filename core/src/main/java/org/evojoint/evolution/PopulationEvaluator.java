@@ -40,11 +40,24 @@ final class PopulationEvaluator {
                               EvolutionListener listener) throws InterruptedException {
         AtomicInteger done = new AtomicInteger();
         int total = candidates.size();
-        List<Future<Individual>> futures = new ArrayList<>(total);
+        // longest first (epochs x parameters), so that no thread is left with a long job at the end of a
+        // generation; results are collected by index, so the order of execution changes nothing else
+        Integer[] order = new Integer[total];
+        long[] cost = new long[total];
         for (int i = 0; i < total; i++) {
+            order[i] = i;
+            Candidate c = candidates.get(i);
+            if (c.known() == null) {
+                Phenotype ph = Decoder.decode(problem.layout(), c.genome());
+                cost[i] = (long) ph.epochs() * ph.topology().parameterCount();
+            }
+        }
+        java.util.Arrays.sort(order, (a, b) -> cost[a] != cost[b] ? Long.compare(cost[b], cost[a]) : Integer.compare(a, b));
+        List<Future<Individual>> futures = new ArrayList<>(java.util.Collections.nCopies(total, null));
+        for (int i : order) {
             Candidate c = candidates.get(i);
             int index = i;
-            futures.add(executor.submit(() -> {
+            futures.set(i, executor.submit(() -> {
                 Individual ind = c.known() != null ? new Individual(c.genome(), c.known())
                         : new Individual(c.genome(), evaluate(c, generation, index));
                 listener.individualEvaluated(generation, done.incrementAndGet(), total);

@@ -75,15 +75,21 @@ public enum Activation {
     }
 
     /**
-     * {@code e^x}: {@code (e^(x/1024))^1024}, the inner exponential by its degree-7 Taylor polynomial (error below
+     * {@code e^x}: {@code (e^(x/1024))^1024}, the inner exponential by its degree-7 Taylor polynomial evaluated by
+     * Horner's rule with fused multiply-adds (error below
      * 1e-16 for |x/1024| < 0.04), then ten squarings; relative error below 3e-13 for |x| <= 40. Above 40 the
      * error grows slowly (1e-9 at 100) until the result overflows to infinity near 727; below -40 the polynomial
      * eventually changes sign, which is why callers clamp that side.
      */
     static double exp(double x) {
         double t = x * 0x1p-10;
-        double r = 1 + t * (1 + t * (1.0 / 2 + t * (1.0 / 6 + t * (1.0 / 24 + t * (1.0 / 120
-                + t * (1.0 / 720 + t * (1.0 / 5040)))))));
+        double r = Math.fma(t, 1.0 / 5040, 1.0 / 720);
+        r = Math.fma(r, t, 1.0 / 120);
+        r = Math.fma(r, t, 1.0 / 24);
+        r = Math.fma(r, t, 1.0 / 6);
+        r = Math.fma(r, t, 1.0 / 2);
+        r = Math.fma(r, t, 1);
+        r = Math.fma(r, t, 1);
         r *= r;
         r *= r;
         r *= r;

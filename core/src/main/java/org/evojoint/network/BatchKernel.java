@@ -27,6 +27,7 @@ public final class BatchKernel {
     private final Topology topology;
     private final int inputs, outputs, nodes, links;
     private final int[] from, inStart;
+    private final int[] outStart, outTarget, outLink; // per node: outgoing links, targets descending
     private final int[] kind; // 0 logistic, 1 tanh, 2 identity
     private final double[] gain;
     private final double[][] act, delta, acc;
@@ -46,6 +47,21 @@ public final class BatchKernel {
         inStart = new int[nodes + 1];
         for (int j = 0; j <= nodes; j++) {
             inStart[j] = j == nodes ? links : t.inStart(j);
+        }
+        outStart = new int[nodes + 1];
+        outTarget = new int[links];
+        outLink = new int[links];
+        for (int l = 0; l < links; l++) {
+            outStart[from[l] + 1]++;
+        }
+        for (int j = 0; j < nodes; j++) {
+            outStart[j + 1] += outStart[j];
+        }
+        int[] fill = outStart.clone();
+        for (int l = links - 1; l >= 0; l--) { // links are sorted by target: backwards gives targets descending
+            int s = from[l];
+            outTarget[fill[s]] = t.to(l);
+            outLink[fill[s]++] = l;
         }
         kind = new int[nodes];
         gain = new double[nodes];
@@ -94,7 +110,7 @@ public final class BatchKernel {
                 System.arraycopy(tg[k], p0, t, 0, m);
                 for (int p = 0; p < m; p++) {
                     double e = y[p] - t[p];
-                    sseAcc[p] += e * e;
+                    sseAcc[p] = Math.fma(e, e, sseAcc[p]);
                 }
             }
         }
@@ -133,102 +149,89 @@ public final class BatchKernel {
         for (int j = inputs; j < nodes; j++) {
             double[] y = act[j];
             double b = params[links + j - inputs];
-            int first = inStart[j], last = inStart[j + 1] - 1;
-            int k = kind[j];
-            double g = gain[j];
-            if (first > last) { // no incoming links: a constant node
-                double v = Activation.values()[k].apply(g * b);
-                for (int p = 0; p < m; p++) {
-                    y[p] = v;
-                }
-                continue;
-            }
-            // the bias and the first link in one pass, the last link fused with the activation: the same sums,
-            // in the same order, as bias-then-every-link, with two passes over the tile saved
-            double w0 = params[first];
-            double[] x0 = act[from[first]];
-            if (first == last) {
-                activate(y, x0, b, w0, m, k, g, true);
-                continue;
-            }
             for (int p = 0; p < m; p++) {
-                y[p] = b + w0 * x0[p];
+                y[p] = b;
             }
-            for (int l = first + 1; l < last; l++) {
+            // links in blocks of four: y = fma(w3, x3, fma(w2, x2, fma(w1, x1, fma(w0, x0, y)))) is the same
+            // sequence of operations as one link at a time, with one load and store of y per block instead of four
+            int l = inStart[j], end = inStart[j + 1];
+            for (; l + 3 < end; l += 4) {
+                links4(y, act[from[l]], act[from[l + 1]], act[from[l + 2]], act[from[l + 3]], params[l],
+                        params[l + 1], params[l + 2], params[l + 3], m);
+            }
+            for (; l < end; l++) {
                 double w = params[l];
                 double[] x = act[from[l]];
                 for (int p = 0; p < m; p++) {
-                    y[p] += w * x[p];
+                    y[p] = Math.fma(w, x[p], y[p]);
                 }
             }
-            activate(y, act[from[last]], 0, params[last], m, k, g, false);
+            activate(y, m, kind[j], gain[j]);
+        }
+    }
+
+    private static void links4(double[] y, double[] a, double[] b, double[] c, double[] d,
+                               double wa, double wb, double wc, double wd, int m) {
+        for (int p = 0; p < m; p++) {
+            y[p] = Math.fma(wd, d[p], Math.fma(wc, c[p], Math.fma(wb, b[p], Math.fma(wa, a[p], y[p]))));
         }
     }
 
     /**
-     * {@code y = f(g s)} with {@code s = y + w x} (or {@code s = b + w x} when {@code fresh}).
-     *
-     * <p>The clamps are one-sided on purpose: {@link Activation#exp} only misbehaves for large negative
-     * arguments (its polynomial changes sign), which the logistic meets for large positive inputs and tanh for
-     * large negative ones; on the other side the exponential overflows to infinity and the formula gives the
-     * exact limit. One {@code Math.min} costs half of a two-sided clamp in a vectorised loop.
+     * {@code y = f(g y)}. The clamps are one-sided on purpose: {@link Activation#exp} only misbehaves for large
+     * negative arguments (its polynomial changes sign), which the logistic meets for large positive inputs and
+     * tanh for large negative ones; on the other side the exponential overflows to infinity and the formula gives
+     * the exact limit. One {@code Math.min} costs half of a two-sided clamp in a vectorised loop.
      */
-    private static void activate(double[] y, double[] x, double b, double w, int m, int kind, double g, boolean fresh) {
+    private static void activate(double[] y, int m, int kind, double g) {
         if (kind == 0) {
-            if (fresh) {
-                for (int p = 0; p < m; p++) {
-                    y[p] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g * (b + w * x[p]))));
-                }
-            } else {
-                for (int p = 0; p < m; p++) {
-                    y[p] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g * (y[p] + w * x[p]))));
-                }
+            for (int p = 0; p < m; p++) {
+                y[p] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g * y[p])));
             }
         } else if (kind == 1) {
-            if (fresh) {
-                for (int p = 0; p < m; p++) {
-                    y[p] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g * (b + w * x[p]))));
-                }
-            } else {
-                for (int p = 0; p < m; p++) {
-                    y[p] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g * (y[p] + w * x[p]))));
-                }
+            for (int p = 0; p < m; p++) {
+                y[p] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g * y[p])));
             }
         } else if (g != 1) {
-            if (fresh) {
-                for (int p = 0; p < m; p++) {
-                    y[p] = g * (b + w * x[p]);
-                }
-            } else {
-                for (int p = 0; p < m; p++) {
-                    y[p] = g * (y[p] + w * x[p]);
-                }
-            }
-        } else if (fresh) {
             for (int p = 0; p < m; p++) {
-                y[p] = b + w * x[p];
-            }
-        } else {
-            for (int p = 0; p < m; p++) {
-                y[p] += w * x[p];
+                y[p] = g * y[p];
             }
         }
     }
 
+    /**
+     * Back-propagation over one tile. Deltas are pulled, not pushed: node {@code j}'s delta sums
+     * {@code w_jk delta_k} over its outgoing links with {@code k} descending, which is exactly the order in which
+     * pushing from each {@code k} (processed last to first) would have added them, with one store of
+     * {@code delta_j} instead of one read-modify-write per link.
+     */
     private void backwardTile(double[] params, int m) {
+        // output errors first, outputs in order, so that the SSE adds up exactly as in sse()
         for (int k = 0; k < outputs; k++) {
             double[] d = delta[nodes - outputs + k], y = act[nodes - outputs + k], t = target[k];
             for (int p = 0; p < m; p++) {
                 double e = y[p] - t[p];
                 d[p] = e;
-                sseAcc[p] += e * e;
+                sseAcc[p] = Math.fma(e, e, sseAcc[p]);
             }
-        }
-        for (int j = inputs; j < nodes - outputs; j++) {
-            java.util.Arrays.fill(delta[j], 0, m, 0);
         }
         for (int j = nodes - 1; j >= inputs; j--) {
             double[] d = delta[j], y = act[j];
+            int o = outStart[j], end = outStart[j + 1];
+            if (j < nodes - outputs) {
+                java.util.Arrays.fill(d, 0, m, 0);
+            }
+            for (; o + 3 < end; o += 4) {
+                pull4(d, delta[outTarget[o]], delta[outTarget[o + 1]], delta[outTarget[o + 2]], delta[outTarget[o + 3]],
+                        params[outLink[o]], params[outLink[o + 1]], params[outLink[o + 2]], params[outLink[o + 3]], m);
+            }
+            for (; o < end; o++) {
+                double w = params[outLink[o]];
+                double[] dk = delta[outTarget[o]];
+                for (int p = 0; p < m; p++) {
+                    d[p] = Math.fma(w, dk[p], d[p]);
+                }
+            }
             double g = gain[j];
             double[] gb = acc[links + j - inputs];
             // the activation's derivative and the bias gradient in one pass
@@ -255,22 +258,31 @@ public final class BatchKernel {
                     gb[p] += d[p];
                 }
             }
-            for (int l = inStart[j], end = inStart[j + 1]; l < end; l++) {
-                int s = from[l];
-                double[] x = act[s], gl = acc[l];
-                if (s >= inputs) {
-                    double w = params[l];
-                    double[] ds = delta[s];
-                    for (int p = 0; p < m; p++) {
-                        gl[p] += d[p] * x[p];
-                        ds[p] += w * d[p];
-                    }
-                } else {
-                    for (int p = 0; p < m; p++) {
-                        gl[p] += d[p] * x[p];
-                    }
+            int l = inStart[j], last = inStart[j + 1];
+            for (; l + 1 < last; l += 2) {
+                grad2(acc[l], acc[l + 1], d, act[from[l]], act[from[l + 1]], m);
+            }
+            if (l < last) {
+                double[] x = act[from[l]], gl = acc[l];
+                for (int p = 0; p < m; p++) {
+                    gl[p] = Math.fma(d[p], x[p], gl[p]);
                 }
             }
+        }
+    }
+
+    private static void pull4(double[] d, double[] a, double[] b, double[] c, double[] e,
+                              double wa, double wb, double wc, double we, int m) {
+        for (int p = 0; p < m; p++) {
+            d[p] = Math.fma(we, e[p], Math.fma(wc, c[p], Math.fma(wb, b[p], Math.fma(wa, a[p], d[p]))));
+        }
+    }
+
+    private static void grad2(double[] g0, double[] g1, double[] d, double[] x0, double[] x1, int m) {
+        for (int p = 0; p < m; p++) {
+            double dp = d[p];
+            g0[p] = Math.fma(dp, x0[p], g0[p]);
+            g1[p] = Math.fma(dp, x1[p], g1[p]);
         }
     }
 

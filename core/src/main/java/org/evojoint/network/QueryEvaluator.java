@@ -52,7 +52,7 @@ public final class QueryEvaluator {
         for (int j = inputs; j < nodes; j++) {
             double s = bias[j];
             for (int l = inStart[j], end = inStart[j + 1]; l < end; l++) {
-                s += weight[l] * v[from[l]];
+                s = Math.fma(weight[l], v[from[l]], s);
             }
             int k = kind[j];
             double x = gain[j] * s;
