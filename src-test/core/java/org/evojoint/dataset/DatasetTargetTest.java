@@ -92,4 +92,19 @@ class DatasetTargetTest {
             assertThat(corrected.target(i).equals(correction.target(i).multiply(corrected.input(i)), 0)).isTrue();
         }
     }
+
+    @ParameterizedTest(name = "{0} {2} {3}")
+    @MethodSource("jointsAndModes")
+    void theTargetKindIsRecognisedFromTheValidPatterns(String sample, Joint joint, SamplerSpec sampler,
+                                                      HemisphereMode mode) {
+        assertThat(generate(joint, sampler, mode, TargetKind.CORRECTION).inferTarget()).isEqualTo(TargetKind.CORRECTION);
+        assertThat(generate(joint, sampler, mode, TargetKind.CORRECTED).inferTarget()).isEqualTo(TargetKind.CORRECTED);
+    }
+
+    @org.junit.jupiter.api.Test
+    void withoutValidPatternsTheTargetKindIsUnknown() {
+        double[][] in = {{0.5}, {0.5}, {0.5}, {0.5}}, out = {{0.9}, {0.1}, {0.1}, {0.1}};
+        assertThat(PatternSet.of(in, out, new boolean[] {false}).inferTarget()).isNull();
+        assertThat(PatternSet.empty().inferTarget()).isNull();
+    }
 }

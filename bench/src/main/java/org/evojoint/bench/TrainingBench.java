@@ -35,7 +35,6 @@ public class TrainingBench {
     PatternSet data;
     Topology topology;
     BatchKernel kernel;
-    OldKernel old;
     double[] params, grad;
 
     @Setup
@@ -53,7 +52,6 @@ public class TrainingBench {
         data = b.build();
         topology = Topology.layered(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
         kernel = new BatchKernel(topology);
-        old = new OldKernel(topology);
         params = new double[topology.parameterCount()];
         for (int i = 0; i < params.length; i++) {
             params[i] = rng.nextDouble(-0.5, 0.5);
@@ -64,11 +62,6 @@ public class TrainingBench {
     @Benchmark
     public double gradientEpoch() {
         return kernel.gradient(params, data, grad);
-    }
-
-    @Benchmark
-    public double oldGradientEpoch() {
-        return old.gradient(params, data, grad);
     }
 
     @Benchmark

@@ -57,7 +57,7 @@ final class BenchCommand implements Callable<Integer> {
     int repetitions;
 
     @Option(names = "--net", paramLabel = "NET.json",
-            description = "Network for the query benchmark (default: the full 4-20-4 GMLP, all 372 links).")
+            description = "Network for the query benchmark (default: a layered 4-20-4 network and the full 4-20-4 GMLP).")
     Path net;
 
     @Option(names = "--json", description = "Print the results as JSON.")
@@ -108,18 +108,13 @@ final class BenchCommand implements Callable<Integer> {
     }
 
     private void query(PrintWriter out, ObjectNode o) {
-        Network network = net != null ? NetFile.read(net).network() : fullGmlp();
-        double[][] qs = Benchmarks.queries(100_000);
-        double netNs = Benchmarks.networkQueryNanos(network, qs, repetitions);
-        o.put("network", net != null ? net.toString() : "full 4-20-4 GMLP");
-        o.put("networkHidden", network.topology().hiddenCount());
-        o.put("networkLinks", network.topology().linkCount());
-        o.put("networkNanos", netNs);
-        o.put("target", QUERY_TARGET_NS);
-        if (!json) {
-            out.printf(Locale.ROOT, "(b) network correction query (%s, %d hidden, %d links): %.1f ns   target <= %.0f ns  %s%n",
-                    net != null ? net : "full GMLP", network.topology().hiddenCount(), network.topology().linkCount(),
-                    netNs, QUERY_TARGET_NS, verdict(netNs <= QUERY_TARGET_NS));
+        double[][] qs = Benchmarks.queries(1024);
+        var nets = o.putArray("networks");
+        if (net != null) {
+            queryNetwork(out, nets, net.toString(), NetFile.read(net).network(), qs);
+        } else {
+            queryNetwork(out, nets, "layered 4-20-4", layered(), qs);
+            queryNetwork(out, nets, "full 4-20-4 GMLP (Table I genome, all links)", fullGmlp(), qs);
         }
         var exact = o.putObject("exactPolygonNanos");
         for (int n : new int[] {8, 16, 32, 64}) {
@@ -127,10 +122,31 @@ final class BenchCommand implements Callable<Integer> {
             double ns = Benchmarks.exactQueryNanos(joint, qs, repetitions);
             exact.put(Integer.toString(n), ns);
             if (!json) {
-                out.printf(Locale.ROOT, "    exact polygon correction, %2d vertices: %.1f ns (network is %.1fx %s)%n", n, ns,
-                        ns > netNs ? ns / netNs : netNs / ns, ns > netNs ? "faster" : "slower");
+                out.printf(Locale.ROOT, "    exact polygon correction, %2d vertices: %.1f ns%n", n, ns);
             }
         }
+    }
+
+    private void queryNetwork(PrintWriter out, com.fasterxml.jackson.databind.node.ArrayNode nets, String name,
+                              Network network, double[][] qs) {
+        double ns = Benchmarks.networkQueryNanos(network, qs, repetitions);
+        ObjectNode n = nets.addObject();
+        n.put("network", name);
+        n.put("hidden", network.topology().hiddenCount());
+        n.put("links", network.topology().linkCount());
+        n.put("nanos", ns);
+        n.put("target", QUERY_TARGET_NS);
+        if (!json) {
+            out.printf(Locale.ROOT, "(b) network correction query, %s (%d hidden, %d links): %.1f ns   target <= %.0f ns  %s%n",
+                    name, network.topology().hiddenCount(), network.topology().linkCount(), ns, QUERY_TARGET_NS,
+                    verdict(ns <= QUERY_TARGET_NS));
+        }
+    }
+
+    /** A layered 4-20-4 network: every hidden node one activation away from the inputs. */
+    static Network layered() {
+        Topology t = Topology.layered(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
+        return Network.of(t, WeightInit.initialize(t, WeightInit.UNIFORM, 0.3, Rng.seeded(5)));
     }
 
     private void evolution(PrintWriter out, ObjectNode o) throws IOException, InterruptedException {

@@ -87,6 +87,9 @@ final class Benchmarks {
         return PolygonConstraint.of(Vec3.Y, v);
     }
 
+    /** Passes over the query set per timing: a set small enough to stay in cache, queried about 100,000 times. */
+    static final int PASSES = 100;
+
     static double[][] queries(int n) {
         Rng rng = Rng.seeded(99);
         double[][] q = new double[n][4];
@@ -100,20 +103,11 @@ final class Benchmarks {
     static double exactQueryNanos(Joint joint, double[][] qs, int repetitions) {
         Joint.Corrector c = joint.newCorrector();
         double[] k = new double[4], out = new double[4];
-        double[] s = new double[repetitions];
-        double sink = 0;
-        for (int r = -3; r < repetitions; r++) {
-            long t0 = System.nanoTime();
-            for (double[] q : qs) {
-                c.correction(q, 0, k, 0);
-                QuaternionArrays.multiply(k, 0, q, 0, out, 0);
-                sink += out[0];
-            }
-            if (r >= 0) {
-                s[r] = (System.nanoTime() - t0) / (double) qs.length;
-            }
-        }
-        return sink == 42 ? -1 : median(s);
+        return nanosPerQuery(qs, repetitions, q -> {
+            c.correction(q, 0, k, 0);
+            QuaternionArrays.multiply(k, 0, q, 0, out, 0);
+            return out[0];
+        });
     }
 
     /**
@@ -123,18 +117,32 @@ final class Benchmarks {
     static double networkQueryNanos(Network net, double[][] qs, int repetitions) {
         QueryEvaluator e = net.newQuery();
         double[] o = new double[4], out = new double[4];
+        return nanosPerQuery(qs, repetitions, q -> {
+            e.evaluate(q, 0, o, 0);
+            QuaternionArrays.normalizeInPlace(o, 0);
+            QuaternionArrays.multiply(o, 0, q, 0, out, 0);
+            return out[0];
+        });
+    }
+
+    /** A query whose result is consumed, so that the JIT cannot drop the work. */
+    @FunctionalInterface
+    interface Query {
+        double run(double[] q);
+    }
+
+    private static double nanosPerQuery(double[][] qs, int repetitions, Query query) {
         double[] s = new double[repetitions];
         double sink = 0;
-        for (int r = -3; r < repetitions; r++) {
+        for (int r = -3; r < repetitions; r++) { // three untimed rounds let the JIT compile the query
             long t0 = System.nanoTime();
-            for (double[] q : qs) {
-                e.evaluate(q, 0, o, 0);
-                QuaternionArrays.normalizeInPlace(o, 0);
-                QuaternionArrays.multiply(o, 0, q, 0, out, 0);
-                sink += out[0];
+            for (int pass = 0; pass < PASSES; pass++) {
+                for (double[] q : qs) {
+                    sink += query.run(q);
+                }
             }
             if (r >= 0) {
-                s[r] = (System.nanoTime() - t0) / (double) qs.length;
+                s[r] = (System.nanoTime() - t0) / ((double) qs.length * PASSES);
             }
         }
         return sink == 42 ? -1 : median(s);

@@ -10,6 +10,7 @@ import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
 import org.evojoint.io.NetFile;
 import org.evojoint.metrics.ErrorReport;
@@ -63,6 +64,12 @@ final class EvalCommand implements Callable<Integer> {
         }
         DatasetCsv.FileOrder file = DatasetCsv.readWithOrder(data);
         Dataset dataset = file.dataset();
+        TargetKind inferred = dataset.all().inferTarget();
+        if (inferred != null && inferred != nf.target()) {
+            // the metrics would compare the network's outputs with targets of another kind: meaningless
+            throw new CliException(ExitCodes.BAD_INPUT, data + ": its targets are " + inferred.label()
+                    + " quaternions, but the net outputs " + nf.target().label() + " quaternions (io.target)");
+        }
         Map<Split, double[][]> outputs = new EnumMap<>(Split.class);
         Map<Split, ErrorReport> reports = new EnumMap<>(Split.class);
         for (Split s : Split.values()) {

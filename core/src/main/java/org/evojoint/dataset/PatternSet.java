@@ -91,6 +91,23 @@ public final class PatternSet {
         return size == 0 ? Double.NaN : invalidCount() / (double) size;
     }
 
+    /**
+     * The target representation these patterns are consistent with, judged by their valid patterns: with
+     * {@code correction} those have exactly the identity as target, with {@code corrected} exactly their input.
+     * Null when the valid patterns fit neither, or both (for example when there are none).
+     */
+    public TargetKind inferTarget() {
+        boolean identity = true, input = true;
+        for (int i = 0; i < size && (identity || input); i++) {
+            if (!valid[i]) {
+                continue;
+            }
+            identity &= out[0][i] == 1 && out[1][i] == 0 && out[2][i] == 0 && out[3][i] == 0;
+            input &= out[0][i] == in[0][i] && out[1][i] == in[1][i] && out[2][i] == in[2][i] && out[3][i] == in[3][i];
+        }
+        return identity == input ? null : identity ? TargetKind.CORRECTION : TargetKind.CORRECTED;
+    }
+
     /** The concatenation of several sets, in order. */
     public static PatternSet concat(PatternSet... sets) {
         int n = 0;

@@ -46,10 +46,11 @@ public final class QuaternionArrays {
         double n = Math.sqrt(q[off] * q[off] + q[off + 1] * q[off + 1] + q[off + 2] * q[off + 2]
                 + q[off + 3] * q[off + 3]);
         if (n > 0 && Double.isFinite(n)) {
-            q[off] /= n;
-            q[off + 1] /= n;
-            q[off + 2] /= n;
-            q[off + 3] /= n;
+            double inv = 1 / n; // one division instead of four; the result is unit to an ulp either way
+            q[off] *= inv;
+            q[off + 1] *= inv;
+            q[off + 2] *= inv;
+            q[off + 3] *= inv;
         }
         return n;
     }
