@@ -113,7 +113,8 @@ public record Quaternion(double w, double x, double y, double z) {
         if (Math.abs(n - 1) <= 2 * Math.ulp(1.0)) {
             return this;
         }
-        return new Quaternion(w / n, x / n, y / n, z / n);
+        double inv = 1 / n; // as QuaternionArrays.normalizeInPlace, bit for bit
+        return new Quaternion(w * inv, x * inv, y * inv, z * inv);
     }
 
     /** The inverse {@code q* / |q|^2}; for a unit quaternion this is the conjugate. */
