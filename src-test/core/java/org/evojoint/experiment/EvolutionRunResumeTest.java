@@ -130,12 +130,12 @@ class EvolutionRunResumeTest {
         Files.writeString(dir.resolve("checkpoint.json.bak"), "mine too");
 
         assertThatThrownBy(() -> EvolutionRun.create(CONFIG, dir, false))
-                .isInstanceOf(EvolutionRun.DirectoryNotEmptyException.class).hasMessageContaining("--force");
+                .isInstanceOf(RunDirectory.NotEmptyException.class).hasMessageContaining("--force");
         Path other = tmp.resolve("other");
         Files.createDirectories(other);
         Files.writeString(other.resolve("x"), "");
         assertThatThrownBy(() -> EvolutionRun.create(CONFIG, other, false))
-                .isInstanceOf(EvolutionRun.DirectoryNotEmptyException.class);
+                .isInstanceOf(RunDirectory.NotEmptyException.class);
 
         EvolutionRun.create(TinyRuns.config(32, ""), dir, true);
 

@@ -59,7 +59,7 @@ public class QueryBench {
         }
         Topology lt = Topology.layered(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
         layered = Network.of(lt, WeightInit.initialize(lt, WeightInit.UNIFORM, 0.3, rng)).newQuery();
-        Topology gt = fullGmlp();
+        Topology gt = Topology.complete(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
         gmlp = Network.of(gt, WeightInit.initialize(gt, WeightInit.UNIFORM, 0.3, rng)).newQuery();
         List<Vec3> v = new ArrayList<>();
         for (int i = 0; i < vertices; i++) {
@@ -67,23 +67,6 @@ public class QueryBench {
             v.add(new Vec3(Math.sin(r) * Math.cos(phi), Math.cos(r), Math.sin(r) * Math.sin(phi)));
         }
         exact = new Joint(Limb.along(Vec3.Y), PolygonConstraint.of(Vec3.Y, v)).newCorrector();
-    }
-
-    static Topology fullGmlp() {
-        Activation[] act = new Activation[28];
-        List<int[]> links = new ArrayList<>();
-        for (int j = 4; j < 28; j++) {
-            act[j] = j < 24 ? Activation.LOGISTIC : Activation.IDENTITY;
-            for (int i = 0; i < j; i++) {
-                links.add(new int[] {i, j});
-            }
-        }
-        int[] f = new int[links.size()], t = new int[links.size()];
-        for (int l = 0; l < f.length; l++) {
-            f[l] = links.get(l)[0];
-            t[l] = links.get(l)[1];
-        }
-        return new Topology(4, 4, act, null, null, f, t);
     }
 
     private double[] query() {

@@ -175,21 +175,7 @@ final class BenchCommand implements Callable<Integer> {
 
     /** The largest network the Table I genome can express: every forward link among 4 + 20 + 4 nodes. */
     static Network fullGmlp() {
-        int n = 28;
-        Activation[] act = new Activation[n];
-        List<int[]> links = new ArrayList<>();
-        for (int j = 4; j < n; j++) {
-            act[j] = j < 24 ? Activation.LOGISTIC : Activation.IDENTITY;
-            for (int i = 0; i < j; i++) {
-                links.add(new int[] {i, j});
-            }
-        }
-        int[] f = new int[links.size()], t = new int[links.size()];
-        for (int l = 0; l < f.length; l++) {
-            f[l] = links.get(l)[0];
-            t[l] = links.get(l)[1];
-        }
-        Topology top = new Topology(4, 4, act, null, null, f, t);
+        Topology top = Topology.complete(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
         return Network.of(top, WeightInit.initialize(top, WeightInit.UNIFORM, 0.3, Rng.seeded(5)));
     }
 

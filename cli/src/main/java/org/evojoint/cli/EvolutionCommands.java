@@ -9,6 +9,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.experiment.RunDirectory;
 import org.evojoint.io.Json;
 
 import picocli.CommandLine.Model.CommandSpec;
@@ -71,7 +72,7 @@ final class EvolutionCommands {
     static EvolutionRun create(org.evojoint.config.RunConfig config, Path dir, boolean force) {
         try {
             return EvolutionRun.create(config, dir, force);
-        } catch (EvolutionRun.DirectoryNotEmptyException e) {
+        } catch (RunDirectory.NotEmptyException e) {
             throw new CliException(ExitCodes.OUTPUT_EXISTS, e.getMessage());
         }
     }

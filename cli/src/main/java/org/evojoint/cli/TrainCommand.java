@@ -13,6 +13,7 @@ import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.experiment.RunDirectory;
 import org.evojoint.experiment.TrainingRun;
 import org.evojoint.io.Json;
 import org.evojoint.io.NetFile;
@@ -75,7 +76,7 @@ final class TrainCommand implements Callable<Integer> {
         ObjectNode summary;
         try {
             summary = TrainingRun.run(rc, d, init, seed != null ? seed : rc.evolution().seed(), out, force);
-        } catch (EvolutionRun.DirectoryNotEmptyException e) {
+        } catch (RunDirectory.NotEmptyException e) {
             throw new CliException(ExitCodes.OUTPUT_EXISTS, e.getMessage());
         }
         PrintWriter w = spec.commandLine().getOut();

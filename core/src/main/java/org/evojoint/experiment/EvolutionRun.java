@@ -1,7 +1,5 @@
 package org.evojoint.experiment;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -11,7 +9,6 @@ import java.util.List;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ThreadFactory;
-import java.util.stream.Stream;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
@@ -77,41 +74,12 @@ public final class EvolutionRun {
         this.ga = new GeneticAlgorithm(problem, config.evolution());
     }
 
-    /** Thrown when a run directory would be overwritten. */
-    public static final class DirectoryNotEmptyException extends IllegalStateException {
-        private static final long serialVersionUID = 1L;
-
-        DirectoryNotEmptyException(String message) {
-            super(message);
-        }
-    }
-
     /**
      * Prepares a new run in {@code dir}: refuses a non-empty directory unless {@code force}, in which case the
      * files of an earlier run are removed (other files are left alone), then writes {@code config.json}.
      */
     public static EvolutionRun create(RunConfig config, Path dir, boolean force) {
-        try {
-            if (Files.exists(dir) && !Files.isDirectory(dir)) {
-                throw new InputFileException(dir, "exists and is not a directory");
-            }
-            if (Files.isDirectory(dir)) {
-                boolean empty;
-                try (Stream<Path> s = Files.list(dir)) {
-                    empty = s.findAny().isEmpty();
-                }
-                if (!empty && !force) {
-                    throw new DirectoryNotEmptyException(dir + " is not empty; pass --force to start a new run there"
-                            + " (or resume the run in it)");
-                }
-                for (String f : FILES) {
-                    Files.deleteIfExists(dir.resolve(f));
-                }
-            }
-            Files.createDirectories(dir);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot prepare " + dir + ": " + e.getMessage(), e);
-        }
+        RunDirectory.prepare(dir, force, FILES, "pass --force to start a new run there (or resume the run in it)");
         EvolutionRun run = new EvolutionRun(config, dir);
         AtomicFiles.writeString(dir.resolve(CONFIG), ConfigWriter.toJsonString(config));
         return run;

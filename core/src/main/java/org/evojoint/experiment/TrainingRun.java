@@ -1,10 +1,7 @@
 package org.evojoint.experiment;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.stream.Stream;
+import java.util.List;
 
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -15,7 +12,6 @@ import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
-import org.evojoint.io.InputFileException;
 import org.evojoint.io.Json;
 import org.evojoint.io.NetFile;
 import org.evojoint.metrics.Metrics;
@@ -49,7 +45,7 @@ public final class TrainingRun {
      * non-empty split.
      */
     public static ObjectNode run(RunConfig config, Dataset data, Network init, long seed, Path dir, boolean force) {
-        prepare(dir, force);
+        RunDirectory.prepare(dir, force, List.of(NET, CURVE, EvolutionRun.CONFIG), "pass --force to write into it");
         TrainingConfig tc = config.training();
         Topology t = init != null ? init.topology() : defaultTopology(config);
         double[] w0 = init != null ? init.parameters()
@@ -91,25 +87,6 @@ public final class TrainingRun {
             }
         });
         return summary;
-    }
-
-    private static void prepare(Path dir, boolean force) {
-        try {
-            if (Files.exists(dir) && !Files.isDirectory(dir)) {
-                throw new InputFileException(dir, "exists and is not a directory");
-            }
-            if (Files.isDirectory(dir) && !force) {
-                try (Stream<Path> s = Files.list(dir)) {
-                    if (s.findAny().isPresent()) {
-                        throw new EvolutionRun.DirectoryNotEmptyException(dir
-                                + " is not empty; pass --force to write into it");
-                    }
-                }
-            }
-            Files.createDirectories(dir);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot prepare " + dir + ": " + e.getMessage(), e);
-        }
     }
 
     /** For the CLI: the JSON text of a summary. */

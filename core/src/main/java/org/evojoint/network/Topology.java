@@ -126,6 +126,29 @@ public final class Topology {
         return new Topology(inputs, outputs, act, null, null, f, t);
     }
 
+    /**
+     * The complete GMLP: every forward link among {@code inputs + hidden + outputs} nodes (skip links, links
+     * between hidden nodes and between outputs included), the network a fully set Miller-matrix genome expresses.
+     */
+    public static Topology complete(int inputs, int hidden, int outputs, Activation hiddenAct, Activation outputAct) {
+        int n = inputs + hidden + outputs;
+        Activation[] act = new Activation[n];
+        int links = 0;
+        for (int j = inputs; j < n; j++) {
+            act[j] = j < inputs + hidden ? hiddenAct : outputAct;
+            links += j;
+        }
+        int[] f = new int[links], t = new int[links];
+        int l = 0;
+        for (int j = inputs; j < n; j++) {
+            for (int i = 0; i < j; i++) {
+                f[l] = i;
+                t[l++] = j;
+            }
+        }
+        return new Topology(inputs, outputs, act, null, null, f, t);
+    }
+
     public int inputCount() {
         return inputs;
     }
