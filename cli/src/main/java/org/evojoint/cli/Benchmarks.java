@@ -64,8 +64,8 @@ final class Benchmarks {
         PatternSet data = w1Data();
         Topology t = Topology.layered(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
         double[] init = WeightInit.initialize(t, WeightInit.UNIFORM, 0.1, Rng.seeded(7));
-        for (int i = 0; i < 3; i++) {
-            w1Seconds(data, t, init); // warm-up: JIT compilation
+        for (int i = 0; i < 12; i++) {
+            w1Seconds(data, t, init); // warm-up: HotSpot recompiles the kernel for several runs before it settles
         }
         double[] s = new double[repetitions];
         for (int i = 0; i < repetitions; i++) {
