@@ -124,10 +124,7 @@ public final class BatchKernel {
     public double gradient(double[] params, PatternSet set, double[] grad) {
         double[][] in = set.inputs(), tg = set.targets();
         int n = set.size();
-        for (double[] a : acc) {
-            java.util.Arrays.fill(a, 0);
-        }
-        java.util.Arrays.fill(sseAcc, 0);
+        java.util.Arrays.fill(sseAcc, 0); // the accumulators were cleared after the previous call's reduction
         for (int p0 = 0; p0 < n; p0 += TILE) {
             int m = Math.min(TILE, n - p0);
             forwardTile(params, in, p0, m);
@@ -138,6 +135,7 @@ public final class BatchKernel {
         }
         for (int i = 0; i < grad.length; i++) {
             grad[i] = sum(acc[i], TILE);
+            java.util.Arrays.fill(acc[i], 0); // while it is in the first-level cache
         }
         return sum(sseAcc, TILE);
     }
@@ -286,19 +284,23 @@ public final class BatchKernel {
         }
     }
 
-    /** A fixed-order sum with four interleaved partial sums. */
+    /** A fixed-order sum with eight interleaved partial sums (enough to hide the latency of an addition). */
     private static double sum(double[] a, int n) {
-        double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+        double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0, s6 = 0, s7 = 0;
         int p = 0;
-        for (; p + 3 < n; p += 4) {
+        for (; p + 7 < n; p += 8) {
             s0 += a[p];
             s1 += a[p + 1];
             s2 += a[p + 2];
             s3 += a[p + 3];
+            s4 += a[p + 4];
+            s5 += a[p + 5];
+            s6 += a[p + 6];
+            s7 += a[p + 7];
         }
         for (; p < n; p++) {
             s0 += a[p];
         }
-        return (s0 + s1) + (s2 + s3);
+        return ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7));
     }
 }
