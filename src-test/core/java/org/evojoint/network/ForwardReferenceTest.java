@@ -81,21 +81,22 @@ class ForwardReferenceTest {
 
         double sse = k.sse(w, set);
 
-        // bit for bit in the kernel's documented summation order: per tile slot across tiles, then 4 partial sums
+        // bit for bit in the kernel's documented summation order: per tile slot across tiles (fused), then 8
+        // interleaved partial sums
         double[] slot = new double[BatchKernel.TILE];
         for (int p0 = 0; p0 < n; p0 += BatchKernel.TILE) {
             for (int c = 0; c < 4; c++) {
                 for (int p = p0; p < Math.min(n, p0 + BatchKernel.TILE); p++) {
                     double e = out[c][p] - set.targets()[c][p];
-                    slot[p - p0] += e * e;
+                    slot[p - p0] = Math.fma(e, e, slot[p - p0]);
                 }
             }
         }
-        double[] part = new double[4];
+        double[] part = new double[8];
         for (int p = 0; p < slot.length; p++) {
-            part[p % 4] += slot[p];
+            part[p % 8] += slot[p];
         }
-        double ordered = (part[0] + part[1]) + (part[2] + part[3]);
+        double ordered = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
         assertThat(Double.doubleToRawLongBits(sse)).isEqualTo(Double.doubleToRawLongBits(ordered));
         // and to rounding in any order
         double plain = 0;
