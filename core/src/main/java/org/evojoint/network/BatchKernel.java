@@ -147,12 +147,19 @@ public final class BatchKernel {
         for (int j = inputs; j < nodes; j++) {
             double[] y = act[j];
             double b = params[links + j - inputs];
-            for (int p = 0; p < m; p++) {
-                y[p] = b;
-            }
             // links in blocks of four: y = fma(w3, x3, fma(w2, x2, fma(w1, x1, fma(w0, x0, y)))) is the same
-            // sequence of operations as one link at a time, with one load and store of y per block instead of four
+            // sequence of operations as one link at a time, with one load and store of y per block instead of four;
+            // the first block starts from the bias itself, which saves filling y with it
             int l = inStart[j], end = inStart[j + 1];
+            if (end - l >= 4) {
+                links4FromBias(y, act[from[l]], act[from[l + 1]], act[from[l + 2]], act[from[l + 3]], params[l],
+                        params[l + 1], params[l + 2], params[l + 3], b, m);
+                l += 4;
+            } else {
+                for (int p = 0; p < m; p++) {
+                    y[p] = b;
+                }
+            }
             for (; l + 3 < end; l += 4) {
                 links4(y, act[from[l]], act[from[l + 1]], act[from[l + 2]], act[from[l + 3]], params[l],
                         params[l + 1], params[l + 2], params[l + 3], m);
@@ -165,6 +172,13 @@ public final class BatchKernel {
                 }
             }
             activate(y, m, kind[j], gain[j]);
+        }
+    }
+
+    private static void links4FromBias(double[] y, double[] a, double[] b, double[] c, double[] d,
+                                double wa, double wb, double wc, double wd, double bias, int m) {
+        for (int p = 0; p < m; p++) {
+            y[p] = Math.fma(wd, d[p], Math.fma(wc, c[p], Math.fma(wb, b[p], Math.fma(wa, a[p], bias))));
         }
     }
 
@@ -216,8 +230,15 @@ public final class BatchKernel {
         for (int j = nodes - 1; j >= inputs; j--) {
             double[] d = delta[j], y = act[j];
             int o = outStart[j], end = outStart[j + 1];
-            if (j < nodes - outputs) {
-                java.util.Arrays.fill(d, 0, m, 0);
+            if (j < nodes - outputs) { // a hidden delta starts from +0.0: the first block needs no fill or load
+                if (end - o >= 4) {
+                    pull4FromZero(d, delta[outTarget[o]], delta[outTarget[o + 1]], delta[outTarget[o + 2]],
+                            delta[outTarget[o + 3]], params[outLink[o]], params[outLink[o + 1]],
+                            params[outLink[o + 2]], params[outLink[o + 3]], m);
+                    o += 4;
+                } else {
+                    java.util.Arrays.fill(d, 0, m, 0);
+                }
             }
             for (; o + 3 < end; o += 4) {
                 pull4(d, delta[outTarget[o]], delta[outTarget[o + 1]], delta[outTarget[o + 2]], delta[outTarget[o + 3]],
@@ -266,6 +287,13 @@ public final class BatchKernel {
                     gl[p] = Math.fma(d[p], x[p], gl[p]);
                 }
             }
+        }
+    }
+
+    private static void pull4FromZero(double[] d, double[] a, double[] b, double[] c, double[] e,
+                               double wa, double wb, double wc, double we, int m) {
+        for (int p = 0; p < m; p++) {
+            d[p] = Math.fma(we, e[p], Math.fma(wc, c[p], Math.fma(wb, b[p], Math.fma(wa, a[p], 0.0))));
         }
     }
 
