@@ -12,7 +12,6 @@ import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
-import org.evojoint.io.Json;
 import org.evojoint.io.NetFile;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.network.Network;
@@ -87,10 +86,5 @@ public final class TrainingRun {
             }
         });
         return summary;
-    }
-
-    /** For the CLI: the JSON text of a summary. */
-    public static String toJson(ObjectNode summary) {
-        return Json.write(summary);
     }
 }
