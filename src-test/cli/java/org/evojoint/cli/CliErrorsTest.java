@@ -19,11 +19,7 @@ class CliErrorsTest {
     static Path dir;
 
     private static Path file(String name, String content) {
-        try {
-            return Files.writeString(dir.resolve(name), content);
-        } catch (java.io.IOException e) {
-            throw new java.io.UncheckedIOException(e);
-        }
+        return CliRun.write(dir, name, content);
     }
 
     static Stream<Arguments> failures() {

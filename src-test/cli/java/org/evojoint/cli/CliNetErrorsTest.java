@@ -20,11 +20,7 @@ class CliNetErrorsTest {
     static Path dir;
 
     private static Path file(String name, String content) {
-        try {
-            return Files.writeString(dir.resolve(name), content);
-        } catch (java.io.IOException e) {
-            throw new java.io.UncheckedIOException(e);
-        }
+        return CliRun.write(dir, name, content);
     }
 
     static Stream<Arguments> failures() throws Exception {

@@ -24,6 +24,15 @@ record CliRun(int exitCode, String out, String err) {
     }
 
     /** A bundled sample configuration, found from the module directory Maven runs the tests in. */
+    /** Writes {@code content} to {@code dir/name} (test fixtures). */
+    static Path write(Path dir, String name, String content) {
+        try {
+            return java.nio.file.Files.writeString(dir.resolve(name), content);
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
     static Path sample(String name) {
         for (Path p = Path.of("").toAbsolutePath(); p != null; p = p.getParent()) {
             Path s = p.resolve("samples").resolve(name);
