@@ -122,6 +122,10 @@ class ConfigRoundTripProperties {
                 .use(Arbitraries.integers().between(2, 100_000)).in((b, v) -> { b.population = v; return b; })
                 .use(Arbitraries.integers().between(0, 1000)).in((b, v) -> { b.maxHidden = v; return b; })
                 .use(Arbitraries.of(EvolutionConfig.CONNECTIVITIES)).in((b, v) -> { b.connectivity = v; return b; })
+                .use(Arbitraries.doubles().between(0, 1)).in((b, v) -> {
+                    b.hiddenLayers = (int) Math.floor(v * Math.max(1, b.maxHidden));
+                    return b;
+                })
                 .use(Arbitraries.of(true, false).list().ofSize(7)).in((b, v) -> {
                     b.evolveLinks = v.get(0);
                     b.evolveHidden = v.get(1);

@@ -32,6 +32,7 @@ class EvolutionConfigDefaultsTest {
         assertThat(e.hiddenActivation()).isEqualTo(Activation.LOGISTIC);
         assertThat(e.outputActivation()).isEqualTo(Activation.IDENTITY);
         assertThat(e.connectivity()).isEqualTo("gmlp");
+        assertThat(e.hiddenLayers()).as("undivided: every hidden node may feed every later one").isZero();
         // binary tournament, two-point crossover, bit flips, no elitism (as in the paper)
         assertThat(e.tournamentSize()).isEqualTo(2);
         assertThat(e.winProbability()).isEqualTo(1.0);

@@ -302,6 +302,73 @@ class GenomeLayoutTest {
     }
 
     @Test
+    void hiddenLayersDivideTheHiddenNodesAndBoundTheDepth() {
+        for (int h : new int[] {1, 3, 7, 20}) {
+            for (String conn : EvolutionConfig.CONNECTIVITIES) {
+                for (int layers = 1; layers <= Math.min(h, 5); layers++) {
+                    EvolutionConfigs e = EvolutionConfigs.defaults();
+                    e.maxHidden = h;
+                    e.connectivity = conn;
+                    e.hiddenLayers = layers;
+                    GenomeLayout l = layout(e.build());
+                    // layer sizes by hand: hidden node k is in layer floor(k layers / h), layers as equal as can be
+                    int[] size = new int[layers + 2];
+                    size[0] = 4;
+                    size[layers + 1] = 4;
+                    for (int k = 0; k < h; k++) {
+                        size[1 + k * layers / h]++;
+                    }
+                    int links = 0;
+                    for (int a = 0; a < size.length; a++) {
+                        for (int b = a + 1; b < size.length; b++) {
+                            links += conn.equals("layered") && b != a + 1 ? 0 : size[a] * size[b];
+                        }
+                    }
+                    String what = h + " hidden, " + conn + ", " + layers + " layers";
+                    assertThat(l.length()).as(what).isEqualTo(9 + links + h);
+
+                    for (int seed = 0; seed < 5; seed++) {
+                        Topology t = Decoder.decode(l, l.random(Rng.seeded(seed), seed == 0 ? 1.0 : 0.6)).topology();
+                        assertThat(depth(t)).as(what).isLessThanOrEqualTo(layers + 1);
+                        if (seed == 0) {
+                            assertThat(depth(t)).as(what).isEqualTo(layers + 1);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void zeroHiddenLayersLeavesTheGenomeUndivided() {
+        EvolutionConfigs e = EvolutionConfigs.defaults();
+        assertThat(e.build().effectiveHiddenLayers()).isEqualTo(20);
+        Topology t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
+        // every hidden node feeds the next: 20 hidden levels, then outputs feeding outputs
+        assertThat(depth(t)).isEqualTo(20 + 4);
+        e.connectivity = "layered";
+        assertThat(e.build().effectiveHiddenLayers()).isEqualTo(1);
+        e.connectivity = "gmlp";
+        e.hiddenLayers = 20;
+        t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
+        assertThat(depth(t)).as("20 layers of one node, no output-to-output links").isEqualTo(21);
+        assertThat(t.linkCount()).isEqualTo(372 - 6);
+    }
+
+    /** Activations on the longest path from an input to an output. */
+    private static int depth(Topology t) {
+        int[] level = new int[t.nodeCount()];
+        int max = 0;
+        for (int j = t.inputCount(); j < t.nodeCount(); j++) {
+            for (int l = t.inStart(j); l < t.inStart(j + 1); l++) {
+                level[j] = Math.max(level[j], level[t.from(l)]);
+            }
+            max = Math.max(max, ++level[j]);
+        }
+        return max;
+    }
+
+    @Test
     void densityZeroGivesNoHiddenNodes() {
         for (String conn : EvolutionConfig.CONNECTIVITIES) {
             EvolutionConfigs e = EvolutionConfigs.defaults();

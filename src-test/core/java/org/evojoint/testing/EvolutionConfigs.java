@@ -5,11 +5,12 @@ import java.util.List;
 import org.evojoint.config.EvolutionConfig;
 import org.evojoint.network.Activation;
 
-/** A builder for {@link EvolutionConfig}s that starts from the defaults (the record has 24 components). */
+/** A builder for {@link EvolutionConfig}s that starts from the defaults (the record has 25 components). */
 public final class EvolutionConfigs {
 
     public int generations, population, maxHidden;
     public String connectivity;
+    public int hiddenLayers;
     public boolean evolveLinks, evolveHidden, evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates;
     public List<Activation> activations;
     public Activation hiddenActivation, outputActivation;
@@ -27,6 +28,7 @@ public final class EvolutionConfigs {
         population = d.population();
         maxHidden = d.maxHidden();
         connectivity = d.connectivity();
+        hiddenLayers = d.hiddenLayers();
         evolveLinks = d.evolveLinks();
         evolveHidden = d.evolveHidden();
         evolveEpochs = d.evolveEpochs();
@@ -59,7 +61,7 @@ public final class EvolutionConfigs {
     }
 
     public EvolutionConfig build() {
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, evolveLinks, evolveHidden,
+        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
                 evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hiddenActivation,
                 outputActivation, regularizationWeight, tournamentSize, winProbability, crossoverRate, mutationRate,
                 elitism, lamarckian, initialDensity, minEpochs, epochBits, seed);

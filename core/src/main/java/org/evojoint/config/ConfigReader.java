@@ -131,6 +131,7 @@ public final class ConfigReader {
         int population = (int) s.integer("population", d.population(), 2, 100_000);
         int maxHidden = (int) s.integer("maxHidden", d.maxHidden(), 0, 1000);
         String connectivity = s.choice("connectivity", d.connectivity(), EvolutionConfig.CONNECTIVITIES);
+        int hiddenLayers = (int) s.integer("hiddenLayers", d.hiddenLayers(), 0, Math.max(1, maxHidden));
         boolean evolveLinks = s.bool("evolveLinks", d.evolveLinks());
         boolean evolveHidden = s.bool("evolveHidden", d.evolveHidden());
         boolean evolveEpochs = s.bool("evolveEpochs", d.evolveEpochs());
@@ -160,7 +161,7 @@ public final class ConfigReader {
         int epochBits = (int) s.integer("epochBits", d.epochBits(), 1, 20);
         long seed = s.integer("seed", d.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
         s.finish();
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, evolveLinks, evolveHidden,
+        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
                 evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hidden, output, a2,
                 tournament, win, crossover, mutation, elitism, lamarckian, density, minEpochs, epochBits, seed);
     }

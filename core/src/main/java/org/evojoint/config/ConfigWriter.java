@@ -42,6 +42,7 @@ public final class ConfigWriter {
         o.put("population", e.population());
         o.put("maxHidden", e.maxHidden());
         o.put("connectivity", e.connectivity());
+        o.put("hiddenLayers", e.hiddenLayers());
         o.put("evolveLinks", e.evolveLinks());
         o.put("evolveHidden", e.evolveHidden());
         o.put("evolveEpochs", e.evolveEpochs());

@@ -12,7 +12,13 @@ import org.evojoint.network.Activation;
  * @param population           individuals per generation
  * @param maxHidden            hidden nodes the genome can express
  * @param connectivity         which links the genome can express: {@code gmlp} (every forward link) or
- *                             {@code layered} (input-hidden and hidden-output only)
+ *                             {@code layered} (links between adjacent layers only)
+ * @param hiddenLayers         layers the hidden nodes are divided into, in node order; 0 means no division: for
+ *                             {@code gmlp} every hidden node may feed every later one (a network as deep as it
+ *                             has hidden nodes), for {@code layered} one hidden layer. With {@code k > 0}, a
+ *                             {@code gmlp} link may go from any layer to any later one (skip links included)
+ *                             but not within a layer, which bounds a network's depth, and so its query latency,
+ *                             by {@code k} hidden activations
  * @param evolveLinks          whether structure bits evolve (off: every possible link present)
  * @param evolveHidden         whether hidden-node markers evolve (off: every hidden node expressed)
  * @param evolveEpochs         whether the number of training epochs evolves (off: {@code training.maxEpochs})
@@ -35,7 +41,7 @@ import org.evojoint.network.Activation;
  * @param epochBits            bits of the epoch gene
  * @param seed                 the evolution's random seed (the dataset has its own)
  */
-public record EvolutionConfig(int generations, int population, int maxHidden, String connectivity,
+public record EvolutionConfig(int generations, int population, int maxHidden, String connectivity, int hiddenLayers,
                               boolean evolveLinks, boolean evolveHidden, boolean evolveEpochs,
                               boolean evolveInitialStep, boolean evolveActivations, boolean evolveTemplates,
                               List<Activation> activations, Activation hiddenActivation, Activation outputActivation,
@@ -46,12 +52,23 @@ public record EvolutionConfig(int generations, int population, int maxHidden, St
     public static final List<String> CONNECTIVITIES = List.of("gmlp", "layered");
 
     /** Table I's settings. */
-    public static final EvolutionConfig DEFAULT = new EvolutionConfig(50, 20, 20, "gmlp", true, true, true, false,
+    public static final EvolutionConfig DEFAULT = new EvolutionConfig(50, 20, 20, "gmlp", 0, true, true, true, false,
             false, false, List.of(Activation.LOGISTIC, Activation.TANH, Activation.IDENTITY), Activation.LOGISTIC,
             Activation.IDENTITY, 0.01, 2, 1.0, 0.8, Double.NaN, 0, false, 1.0, 1, 9, 1);
 
     public EvolutionConfig {
         activations = List.copyOf(activations);
+        if (hiddenLayers < 0 || hiddenLayers > Math.max(1, maxHidden)) {
+            throw new IllegalArgumentException("hiddenLayers must be in [0, max(1, maxHidden)], got " + hiddenLayers);
+        }
+    }
+
+    /** The hidden layers of the genome: {@code hiddenLayers}, or its meaning when 0. */
+    public int effectiveHiddenLayers() {
+        if (hiddenLayers > 0) {
+            return Math.min(hiddenLayers, Math.max(1, maxHidden));
+        }
+        return layered() ? 1 : Math.max(1, maxHidden);
     }
 
     public boolean layered() {
@@ -59,14 +76,14 @@ public record EvolutionConfig(int generations, int population, int maxHidden, St
     }
 
     public EvolutionConfig withSeed(long s) {
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, evolveLinks, evolveHidden,
+        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
                 evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hiddenActivation,
                 outputActivation, regularizationWeight, tournamentSize, winProbability, crossoverRate, mutationRate,
                 elitism, lamarckian, initialDensity, minEpochs, epochBits, s);
     }
 
     public EvolutionConfig withGenerations(int g) {
-        return new EvolutionConfig(g, population, maxHidden, connectivity, evolveLinks, evolveHidden,
+        return new EvolutionConfig(g, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
                 evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hiddenActivation,
                 outputActivation, regularizationWeight, tournamentSize, winProbability, crossoverRate, mutationRate,
                 elitism, lamarckian, initialDensity, minEpochs, epochBits, seed);

@@ -37,6 +37,7 @@ public final class GenomeLayout {
     public static final int GAIN_BITS = 6;
 
     private final int inputs, outputs, maxHidden, nodes;
+    private final int hiddenLayers;
     private final EvolutionConfig evo;
     private final TrainingConfig training;
     private final int epochStart, stepStart;
@@ -50,6 +51,7 @@ public final class GenomeLayout {
         this.outputs = outputs;
         this.maxHidden = evo.maxHidden();
         this.nodes = inputs + maxHidden + outputs;
+        this.hiddenLayers = evo.effectiveHiddenLayers();
         this.evo = evo;
         this.training = training;
         int pos = 0;
@@ -109,16 +111,36 @@ public final class GenomeLayout {
         return values <= 1 ? 0 : 32 - Integer.numberOfLeadingZeros(values - 1);
     }
 
-    /** Whether the genome can express a link {@code i -> j} (by connectivity). */
+    /**
+     * Whether the genome can express a link {@code i -> j}: by connectivity and hidden layers. Inputs are layer
+     * 0, hidden node {@code h} (counted from 0) is in layer {@code 1 + floor(h L / maxHidden)} of the {@code L}
+     * hidden layers, outputs are layer {@code L + 1}. The undivided GMLP allows every forward link, output to
+     * output included.
+     */
     public boolean possible(int i, int j) {
         if (j < inputs || i >= j) {
             return false;
         }
-        if (!evo.layered()) {
+        if (!evo.layered() && evo.hiddenLayers() == 0) {
             return true;
         }
-        boolean hiddenJ = isHidden(j), outputJ = j >= nodes - outputs;
-        return (i < inputs && (hiddenJ || maxHidden == 0 && outputJ)) || (isHidden(i) && outputJ);
+        int li = layer(i), lj = layer(j);
+        if (evo.layered()) {
+            // adjacent layers; without hidden nodes the inputs feed the outputs
+            return lj == li + 1 || maxHidden == 0 && li == 0 && lj == hiddenLayers + 1;
+        }
+        return li < lj;
+    }
+
+    /** The layer of {@code node} as {@link #possible} counts them. */
+    public int layer(int node) {
+        if (node < inputs) {
+            return 0;
+        }
+        if (isHidden(node)) {
+            return 1 + (node - inputs) * hiddenLayers / maxHidden;
+        }
+        return hiddenLayers + 1;
     }
 
     public boolean isHidden(int node) {
