@@ -29,7 +29,7 @@ import org.openjdk.jmh.annotations.Warmup;
 @State(Scope.Thread)
 @Warmup(iterations = 5, time = 1)
 @Measurement(iterations = 5, time = 1)
-@Fork(1)
+@Fork(value = 1, jvmArgsAppend = "-XX:ObjectAlignmentInBytes=64") // as the launcher runs it (docs/performance.md)
 public class TrainingBench {
 
     PatternSet data;

@@ -168,6 +168,22 @@ final class Benchmarks {
             // not Linux: the JVM's view is all there is
         }
         return cpu + ", " + Runtime.getRuntime().availableProcessors() + " cores, Java "
-                + System.getProperty("java.version") + " (" + System.getProperty("java.vm.name") + ")";
+                + System.getProperty("java.version") + " (" + System.getProperty("java.vm.name") + ")"
+                + objectAlignment();
+    }
+
+    /**
+     * The JVM's object alignment when it is not the usual 8 bytes. The training figure depends on it: the
+     * launcher asks for 64 (docs/performance.md), a plain {@code java -jar} gets 8.
+     */
+    static String objectAlignment() {
+        try {
+            String v = java.lang.management.ManagementFactory
+                    .getPlatformMXBean(com.sun.management.HotSpotDiagnosticMXBean.class)
+                    .getVMOption("ObjectAlignmentInBytes").getValue();
+            return ", objects aligned to " + v + " bytes";
+        } catch (RuntimeException | LinkageError e) {
+            return ""; // not HotSpot
+        }
     }
 }
