@@ -57,4 +57,18 @@ class ConfigSamplesTest {
         assertThat(c.joint().constraint().contains(Vec3.Y)).isTrue();
         assertThat(c.joint().constraint().contains(Vec3.Y.negate())).isFalse();
     }
+
+    @Test
+    void threeLayerSampleIsTheIrregularOneWithADividedGenome() {
+        RunConfig c = ConfigReader.read(Samples.file(Samples.IRREGULAR_3_LAYERS));
+        RunConfig base = ConfigReader.read(Samples.file(Samples.IRREGULAR));
+
+        assertThat(c.name()).isEqualTo("irregular-shoulder-3-layers");
+        assertThat(c.constraint()).isEqualTo(base.constraint());
+        assertThat(c.limbAxis()).isEqualTo(base.limbAxis());
+        assertThat(c.dataset()).isEqualTo(base.dataset());
+        assertThat(c.evolution().hiddenLayers()).isEqualTo(3);
+        assertThat(c.evolution().withSeed(0)).isNotEqualTo(base.evolution().withSeed(0));
+        assertThat(base.evolution().hiddenLayers()).isZero();
+    }
 }

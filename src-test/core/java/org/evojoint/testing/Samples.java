@@ -8,6 +8,7 @@ public final class Samples {
 
     public static final String REGULAR = "regular-cone-20.json";
     public static final String IRREGULAR = "irregular-shoulder.json";
+    public static final String IRREGULAR_3_LAYERS = "irregular-shoulder-3-layers.json";
 
     private Samples() {
     }
