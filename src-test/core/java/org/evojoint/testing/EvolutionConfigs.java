@@ -61,9 +61,9 @@ public final class EvolutionConfigs {
     }
 
     public EvolutionConfig build() {
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
-                evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hiddenActivation,
-                outputActivation, regularizationWeight, tournamentSize, winProbability, crossoverRate, mutationRate,
-                elitism, lamarckian, initialDensity, minEpochs, epochBits, seed);
+        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks,
+                evolveHidden, evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations,
+                hiddenActivation, outputActivation, regularizationWeight, tournamentSize, winProbability,
+                crossoverRate, mutationRate, elitism, lamarckian, initialDensity, minEpochs, epochBits, seed);
     }
 }

@@ -161,9 +161,10 @@ public final class ConfigReader {
         int epochBits = (int) s.integer("epochBits", d.epochBits(), 1, 20);
         long seed = s.integer("seed", d.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
         s.finish();
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
-                evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hidden, output, a2,
-                tournament, win, crossover, mutation, elitism, lamarckian, density, minEpochs, epochBits, seed);
+        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks,
+                evolveHidden, evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations,
+                hidden, output, a2, tournament, win, crossover, mutation, elitism, lamarckian, density, minEpochs,
+                epochBits, seed);
     }
 
     private static DatasetSpec dataset(Section s) {

@@ -66,7 +66,7 @@ public record EvolutionConfig(int generations, int population, int maxHidden, St
     /** The hidden layers of the genome: {@code hiddenLayers}, or its meaning when 0. */
     public int effectiveHiddenLayers() {
         if (hiddenLayers > 0) {
-            return Math.min(hiddenLayers, Math.max(1, maxHidden));
+            return hiddenLayers;
         }
         return layered() ? 1 : Math.max(1, maxHidden);
     }
@@ -76,10 +76,10 @@ public record EvolutionConfig(int generations, int population, int maxHidden, St
     }
 
     public EvolutionConfig withSeed(long s) {
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks, evolveHidden,
-                evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations, hiddenActivation,
-                outputActivation, regularizationWeight, tournamentSize, winProbability, crossoverRate, mutationRate,
-                elitism, lamarckian, initialDensity, minEpochs, epochBits, s);
+        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks,
+                evolveHidden, evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations,
+                hiddenActivation, outputActivation, regularizationWeight, tournamentSize, winProbability,
+                crossoverRate, mutationRate, elitism, lamarckian, initialDensity, minEpochs, epochBits, s);
     }
 
     public EvolutionConfig withGenerations(int g) {
