@@ -102,4 +102,56 @@ public enum Activation {
         r *= r;
         return r;
     }
+
+    /** {@link #logistic} at the clamp, the value of every input from 40 on. */
+    private static final double LOGISTIC_AT_CLAMP = logistic(LOGISTIC_CLAMP);
+    /** {@link #tanh} at the clamp, the value of every input from -20 down. */
+    private static final double TANH_AT_CLAMP = tanh(-TANH_CLAMP);
+    /** Inputs below this in magnitude take the plain path: their scaled value could be subnormal. */
+    private static final double TINY = 0x1p-1000;
+
+    /**
+     * {@link #logistic}, bit for bit, with a shorter chain of dependent operations for single queries, where a
+     * network's latency is the sum of its activations' latencies. The clamp becomes a choice between the result
+     * and the constant at the clamp, and the polynomial's first step starts from {@code x} itself with the
+     * coefficient prescaled by {@code -2^-10}: both products are exact (scaling by a power of two), so the fused
+     * multiply-add sees the same exact product and rounds it the same way, while {@code t} is formed beside it.
+     */
+    static double logisticShortChain(double x) {
+        if (!(Math.abs(x) >= TINY)) { // tiny, zero or NaN: the plain path (the same value)
+            return logistic(x);
+        }
+        double t = x * -0x1p-10;
+        double r = Math.fma(x, -0x1p-10 / 5040, 1.0 / 720);
+        double y = 1 / (1 + squareTenTimes(horner(r, t)));
+        return x >= LOGISTIC_CLAMP ? LOGISTIC_AT_CLAMP : y;
+    }
+
+    /** {@link #tanh}, bit for bit, shortened as {@link #logisticShortChain} is. */
+    static double tanhShortChain(double x) {
+        if (!(Math.abs(x) >= TINY)) {
+            return tanh(x);
+        }
+        double t = x * 0x1p-9; // 2x / 1024
+        double r = Math.fma(x, 0x1p-9 / 5040, 1.0 / 720);
+        double y = 1 - 2 / (1 + squareTenTimes(horner(r, t)));
+        return x <= -TANH_CLAMP ? TANH_AT_CLAMP : y;
+    }
+
+    /** {@link #exp}'s polynomial after its first step {@code r}. */
+    private static double horner(double r, double t) {
+        r = Math.fma(r, t, 1.0 / 120);
+        r = Math.fma(r, t, 1.0 / 24);
+        r = Math.fma(r, t, 1.0 / 6);
+        r = Math.fma(r, t, 1.0 / 2);
+        r = Math.fma(r, t, 1);
+        return Math.fma(r, t, 1);
+    }
+
+    private static double squareTenTimes(double r) {
+        for (int i = 0; i < 10; i++) {
+            r *= r;
+        }
+        return r;
+    }
 }
