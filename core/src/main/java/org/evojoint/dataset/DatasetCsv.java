@@ -1,12 +1,7 @@
 package org.evojoint.dataset;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.Writer;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.EnumMap;
@@ -15,6 +10,7 @@ import java.util.Map;
 import org.evojoint.constraint.Joint;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
+import org.evojoint.io.TextInput;
 
 /**
  * The dataset file format: one CSV with every split, header
@@ -124,16 +120,13 @@ public final class DatasetCsv {
         for (Split s : Split.values()) {
             builders.put(s, new PatternSet.Builder(1024));
         }
-        try (BufferedReader r = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
-            String header = r.readLine();
+        TextInput.read(path, r -> {
+            String header = TextInput.header(r);
             if (header == null) {
                 throw new InputFileException(path, "the file is empty (expected the header " + HEADER + ")");
             }
-            if (header.startsWith("\uFEFF")) {
-                header = header.substring(1);
-            }
             if (!header.trim().equals(HEADER)) {
-                throw new InputFileException(path, "line 1: unexpected header \"" + abbreviate(header)
+                throw new InputFileException(path, "line 1: unexpected header \"" + TextInput.abbreviate(header)
                         + "\" (expected " + HEADER + ")");
             }
             double[] in = new double[4], out = new double[4];
@@ -151,7 +144,7 @@ public final class DatasetCsv {
                 }
                 Split split = Split.fromLabel(f[0].trim());
                 if (split == null) {
-                    throw new InputFileException(path, "line " + lineNo + ": unknown split \"" + abbreviate(f[0])
+                    throw new InputFileException(path, "line " + lineNo + ": unknown split \"" + TextInput.abbreviate(f[0])
                             + "\" (expected train, validation or test)");
                 }
                 for (int c = 0; c < 4; c++) {
@@ -166,23 +159,15 @@ public final class DatasetCsv {
                 String v = f[9].trim();
                 if (!v.equals("0") && !v.equals("1")) {
                     throw new InputFileException(path, "line " + lineNo + ": valid must be 0 or 1, got \""
-                            + abbreviate(v) + "\"");
+                            + TextInput.abbreviate(v) + "\"");
                 }
                 builders.get(split).add(in, out, v.equals("1"));
                 if (order != null) {
                     order.add(split);
                 }
             }
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(path, "no such file");
-        } catch (AccessDeniedException e) {
-            throw new InputFileException(path, "permission denied");
-        } catch (java.nio.charset.MalformedInputException e) {
-            throw new InputFileException(path, "not a UTF-8 text file");
-        } catch (IOException e) {
-            throw new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
-                    : "cannot read: " + e.getMessage());
-        }
+            return null;
+        });
         Map<Split, PatternSet> sets = new EnumMap<>(Split.class);
         builders.forEach((s, b) -> sets.put(s, b.build()));
         return new Dataset(sets, Map.of());
@@ -198,11 +183,7 @@ public final class DatasetCsv {
             return d;
         } catch (NumberFormatException e) {
             throw new InputFileException(path, "line " + lineNo + ": " + COLUMNS[col] + " is not a finite number: \""
-                    + abbreviate(s) + "\"");
+                    + TextInput.abbreviate(s) + "\"");
         }
-    }
-
-    private static String abbreviate(String s) {
-        return s.length() <= 60 ? s : s.substring(0, 57) + "...";
     }
 }

@@ -1,9 +1,5 @@
 package org.evojoint.io;
 
-import java.io.IOException;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 
 import com.fasterxml.jackson.core.JsonLocation;
@@ -40,17 +36,11 @@ public final class Json {
 
     /** Reads a JSON document, turning every failure into a one-line {@link InputFileException}. */
     public static JsonNode readTree(Path path) {
-        String text;
-        try {
-            text = Files.readString(path);
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(path, "no such file");
-        } catch (AccessDeniedException e) {
-            throw new InputFileException(path, "permission denied");
-        } catch (IOException e) {
-            throw new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
-                    : "cannot read: " + e.getMessage());
-        }
+        String text = TextInput.read(path, r -> {
+            java.io.StringWriter w = new java.io.StringWriter();
+            r.transferTo(w);
+            return w.toString();
+        });
         if (text.startsWith("\uFEFF")) {
             text = text.substring(1); // a byte-order mark some editors write
         }
