@@ -2,6 +2,7 @@ package org.evojoint.cli;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 
 import org.evojoint.constraint.Joint;
@@ -16,16 +17,23 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code evojoint correct NET.json W X Y Z}: one orientation corrected by the network and exactly.
+ * {@code evojoint correct NET.json W X Y Z}: one orientation corrected by the network and exactly; with
+ * {@code --in FILE.csv --out OUT.csv}, every orientation of a file ({@link BatchCorrection}).
  *
  * <p>Negative components such as {@code -0.5} are positional values, not options: picocli reads an argument that
  * parses as a number as a value, unless the command has an option of that name (this one has none).
  */
 @Command(name = "correct", mixinStandardHelpOptions = true, sortOptions = false,
+        customSynopsis = {"evojoint correct [OPTIONS] NET.json W X Y Z",
+            "       evojoint correct [OPTIONS] NET.json --in FILE.csv --out OUT.csv"},
         description = {"Correct one orientation (w, x, y, z) with a network file and exactly, and compare them: the"
                 + " angle between the two corrected orientations, the limb endpoint distance, the input's validity"
                 + " and the network's classification. Negative components are values, not options, for example:",
-            "  evojoint correct net.json 0.5 -0.5 0.5 -0.5"})
+            "  evojoint correct net.json 0.5 -0.5 0.5 -0.5",
+            "With --in, correct every orientation of a CSV file whose header names columns w,x,y,z (or"
+                + " in_w,in_x,in_y,in_z; other columns are kept) and write the rows with the network-corrected and"
+                + " exact corrected orientations, the angle between them, the endpoint distance, the validity and"
+                + " the network's classification appended."})
 final class CorrectCommand implements Callable<Integer> {
 
     @Spec
@@ -34,20 +42,30 @@ final class CorrectCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "NET.json", description = "Network file (see docs/net-format.md).")
     Path net;
 
-    @Parameters(index = "1", paramLabel = "W", description = "Real part of the orientation.")
-    double w;
+    @Parameters(index = "1", arity = "0..1", paramLabel = "W", description = "Real part of the orientation.")
+    Double w;
 
-    @Parameters(index = "2", paramLabel = "X", description = "Vector part, x.")
-    double x;
+    @Parameters(index = "2", arity = "0..1", paramLabel = "X", description = "Vector part, x.")
+    Double x;
 
-    @Parameters(index = "3", paramLabel = "Y", description = "Vector part, y.")
-    double y;
+    @Parameters(index = "3", arity = "0..1", paramLabel = "Y", description = "Vector part, y.")
+    Double y;
 
-    @Parameters(index = "4", paramLabel = "Z", description = "Vector part, z.")
-    double z;
+    @Parameters(index = "4", arity = "0..1", paramLabel = "Z", description = "Vector part, z.")
+    Double z;
+
+    @Option(names = {"-i", "--in"}, paramLabel = "FILE.csv",
+            description = "Correct every orientation of this file instead of one (needs --out).")
+    Path in;
+
+    @Option(names = {"-o", "--out"}, paramLabel = "OUT.csv", description = "Where --in writes its rows.")
+    Path out;
+
+    @Option(names = {"-f", "--force"}, description = "Replace OUT.csv if it exists.")
+    boolean force;
 
     @Option(names = {"--normalize", "--normalise"},
-            description = "Normalise a quaternion that is not of unit length instead of refusing it.")
+            description = "Normalise quaternions that are not of unit length instead of refusing them.")
     boolean normalize;
 
     @Option(names = "--json", description = "Print the result as JSON.")
@@ -55,15 +73,50 @@ final class CorrectCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Quaternion given = new Quaternion(w, x, y, z);
-        Quaternion q = orientation(given);
+        int given = (w != null ? 1 : 0) + (x != null ? 1 : 0) + (y != null ? 1 : 0) + (z != null ? 1 : 0);
+        if (in != null) {
+            if (given > 0) {
+                throw new CliException(ExitCodes.USAGE, "give either W X Y Z or --in FILE.csv, not both");
+            }
+            if (out == null) {
+                throw new CliException(ExitCodes.USAGE, "--in needs --out OUT.csv for the corrected rows");
+            }
+            return batch();
+        }
+        if (given < 4) {
+            throw new CliException(ExitCodes.USAGE, "expected the four components W X Y Z after NET.json, got "
+                    + given + " (or --in FILE.csv --out OUT.csv)");
+        }
+        if (out != null) {
+            throw new CliException(ExitCodes.USAGE, "--out writes the rows of --in; one orientation is printed");
+        }
+        Quaternion q0 = new Quaternion(w, x, y, z);
+        Quaternion q = orientation(q0);
         NetFile nf = NetFile.read(net);
         CorrectionComparison c = CorrectionComparison.of(nf, q);
-        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter pw = spec.commandLine().getOut();
         if (json) {
-            out.print(Json.write(CorrectReport.json(c, given)));
+            pw.print(Json.write(CorrectReport.json(c, q0)));
         } else {
-            CorrectReport.print(out, "correction of " + given + " by " + net, nf, c, given);
+            CorrectReport.print(pw, "correction of " + q0 + " by " + net, nf, c, q0);
+        }
+        return ExitCodes.OK;
+    }
+
+    private int batch() {
+        NetFile nf = NetFile.read(net);
+        Outputs.checkFile(out, force);
+        BatchCorrection.Summary s = BatchCorrection.run(nf, in, out, normalize);
+        PrintWriter pw = spec.commandLine().getOut();
+        if (json) {
+            pw.print(Json.write(Json.mapper().valueToTree(s)));
+        } else {
+            pw.printf(Locale.ROOT, "corrected %d orientations of %s by %s: %d invalid%s%n", s.rows(), in, net,
+                    s.invalid(), s.scaled() > 0 ? ", " + s.scaled() + " normalised" : "");
+            pw.printf(Locale.ROOT, "network against exact: mean angle %.4f deg, largest %.4f deg, mean endpoint"
+                    + " distance %.5f; classified otherwise than valid: %d%n", s.meanAngleDeg(), s.maxAngleDeg(),
+                    s.meanDistance(), s.misclassified());
+            pw.println("wrote " + out);
         }
         return ExitCodes.OK;
     }

@@ -4,6 +4,7 @@ import org.evojoint.constraint.Correction;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.NetFile;
 import org.evojoint.metrics.Metrics;
+import org.evojoint.network.QueryEvaluator;
 import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.Vec3;
 
@@ -32,8 +33,13 @@ record CorrectionComparison(Quaternion input, TargetKind target, Quaternion outp
                             double turnDeg, double thresholdDeg, boolean networkInvalid) {
 
     static CorrectionComparison of(NetFile nf, Quaternion q) {
+        return of(nf, q, nf.network().newQuery());
+    }
+
+    /** With an evaluator of {@code nf}'s network, for many orientations in a row. */
+    static CorrectionComparison of(NetFile nf, Quaternion q, QueryEvaluator query) {
         double[] raw = new double[4];
-        nf.network().newQuery().evaluate(q.toArray(), 0, raw, 0);
+        query.evaluate(q.toArray(), 0, raw, 0);
         double[] o = raw.clone();
         Metrics.unitOrIdentity(o);
         double[] corrected = new double[4];
