@@ -3,6 +3,7 @@ package org.evojoint.cli;
 import java.nio.file.Path;
 import java.util.List;
 
+import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.OrientationCsv;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
@@ -50,6 +51,7 @@ final class BatchCorrection {
             }
         }
         QueryEvaluator query = nf.network().newQuery();
+        Joint joint = nf.joint();
         CorrectionComparison[] results = new CorrectionComparison[file.size()];
         int invalid = 0, misclassified = 0;
         double angles = 0, maxAngle = 0, distances = 0;
@@ -57,7 +59,7 @@ final class BatchCorrection {
             double[] q = file.q()[i];
             // normalised as the single-orientation command normalises, so that both give the same numbers
             Quaternion u = new Quaternion(q[0], q[1], q[2], q[3]).normalize();
-            CorrectionComparison c = CorrectionComparison.of(nf, u, query);
+            CorrectionComparison c = CorrectionComparison.of(nf, u, query, joint);
             results[i] = c;
             invalid += c.exact().valid() ? 0 : 1;
             misclassified += c.networkInvalid() == c.exact().valid() ? 1 : 0;

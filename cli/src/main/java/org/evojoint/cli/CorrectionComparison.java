@@ -1,6 +1,7 @@
 package org.evojoint.cli;
 
 import org.evojoint.constraint.Correction;
+import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.NetFile;
 import org.evojoint.metrics.Metrics;
@@ -33,11 +34,14 @@ record CorrectionComparison(Quaternion input, TargetKind target, Quaternion outp
                             double turnDeg, double thresholdDeg, boolean networkInvalid) {
 
     static CorrectionComparison of(NetFile nf, Quaternion q) {
-        return of(nf, q, nf.network().newQuery());
+        return of(nf, q, nf.network().newQuery(), nf.joint());
     }
 
-    /** With an evaluator of {@code nf}'s network, for many orientations in a row. */
-    static CorrectionComparison of(NetFile nf, Quaternion q, QueryEvaluator query) {
+    /**
+     * With an evaluator of {@code nf}'s network and its joint, built once for many orientations in a row
+     * ({@link NetFile#joint} builds and validates the constraint anew on every call).
+     */
+    static CorrectionComparison of(NetFile nf, Quaternion q, QueryEvaluator query, Joint joint) {
         double[] raw = new double[4];
         query.evaluate(q.toArray(), 0, raw, 0);
         double[] o = raw.clone();
@@ -47,7 +51,7 @@ record CorrectionComparison(Quaternion input, TargetKind target, Quaternion outp
         Quaternion netCorrected = Quaternion.of(corrected, 0);
         Quaternion netCorrection = nf.target() == TargetKind.CORRECTION ? Quaternion.of(o, 0)
                 : netCorrected.multiply(q.conjugate());
-        Correction exact = nf.joint().correct(q);
+        Correction exact = joint.correct(q);
         Vec3 a = nf.limbAxis();
         double turn = Metrics.turn(o, q.w(), q.x(), q.y(), q.z(), nf.target());
         double threshold = Metrics.DEFAULT_THRESHOLD_DEG;

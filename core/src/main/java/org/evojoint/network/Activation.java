@@ -83,24 +83,7 @@ public enum Activation {
      */
     static double exp(double x) {
         double t = x * 0x1p-10;
-        double r = Math.fma(t, 1.0 / 5040, 1.0 / 720);
-        r = Math.fma(r, t, 1.0 / 120);
-        r = Math.fma(r, t, 1.0 / 24);
-        r = Math.fma(r, t, 1.0 / 6);
-        r = Math.fma(r, t, 1.0 / 2);
-        r = Math.fma(r, t, 1);
-        r = Math.fma(r, t, 1);
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        r *= r;
-        return r;
+        return squareTenTimes(horner(Math.fma(t, 1.0 / 5040, 1.0 / 720), t));
     }
 
     /** {@link #logistic} at the clamp, the value of every input from 40 on. */
@@ -138,7 +121,7 @@ public enum Activation {
         return x <= -TANH_CLAMP ? TANH_AT_CLAMP : y;
     }
 
-    /** {@link #exp}'s polynomial after its first step {@code r}. */
+    /** {@link #exp}'s Taylor polynomial by Horner's rule, from its first step {@code r}. */
     private static double horner(double r, double t) {
         r = Math.fma(r, t, 1.0 / 120);
         r = Math.fma(r, t, 1.0 / 24);
@@ -148,10 +131,17 @@ public enum Activation {
         return Math.fma(r, t, 1);
     }
 
+    /** {@code r^1024}, rounded after every squaring as {@link #exp} defines it. */
     private static double squareTenTimes(double r) {
-        for (int i = 0; i < 10; i++) {
-            r *= r;
-        }
-        return r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        r *= r;
+        return r * r;
     }
 }
