@@ -11,7 +11,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;

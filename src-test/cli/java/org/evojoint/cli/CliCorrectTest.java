@@ -10,7 +10,7 @@ import org.evojoint.constraint.Correction;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.quaternion.Quaternion;

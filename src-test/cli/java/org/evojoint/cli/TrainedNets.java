@@ -11,7 +11,7 @@ import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.TargetKind;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
 import org.evojoint.network.Topology;

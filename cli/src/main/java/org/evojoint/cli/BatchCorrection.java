@@ -7,7 +7,7 @@ import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.OrientationCsv;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.network.QueryEvaluator;
 import org.evojoint.quaternion.Quaternion;
 

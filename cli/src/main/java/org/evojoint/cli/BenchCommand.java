@@ -22,7 +22,7 @@ import org.evojoint.constraint.Limb;
 import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
 import org.evojoint.network.Topology;

@@ -7,7 +7,7 @@ import java.util.concurrent.Callable;
 
 import org.evojoint.constraint.Joint;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
 
 import picocli.CommandLine.Command;

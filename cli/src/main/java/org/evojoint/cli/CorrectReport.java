@@ -8,7 +8,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.constraint.Correction;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
 
 /** Text and JSON renderings of a {@link CorrectionComparison}. */

@@ -3,7 +3,7 @@ package org.evojoint.cli;
 import org.evojoint.constraint.Correction;
 import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.TargetKind;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.network.QueryEvaluator;
 import org.evojoint.quaternion.Quaternion;

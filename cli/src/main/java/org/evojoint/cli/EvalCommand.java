@@ -12,7 +12,7 @@ import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
 

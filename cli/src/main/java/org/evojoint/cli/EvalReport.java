@@ -9,7 +9,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.dataset.Split;
 import org.evojoint.experiment.RunSummary;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.Confusion;
 import org.evojoint.metrics.ErrorReport;
 

@@ -16,7 +16,7 @@ import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.experiment.RunDirectory;
 import org.evojoint.experiment.TrainingRun;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Network;
 
 import picocli.CommandLine.Command;

@@ -31,7 +31,7 @@ import org.evojoint.genome.GenomeLayout;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
 import org.evojoint.io.Json;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.network.Network;

@@ -12,7 +12,7 @@ import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
-import org.evojoint.io.NetFile;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.network.Network;
 import org.evojoint.network.Topology;

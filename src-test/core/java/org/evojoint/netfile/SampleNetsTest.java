@@ -1,4 +1,4 @@
-package org.evojoint.io;
+package org.evojoint.netfile;
 
 import static org.assertj.core.api.Assertions.assertThat;
 

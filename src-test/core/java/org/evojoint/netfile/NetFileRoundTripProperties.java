@@ -1,5 +1,6 @@
-package org.evojoint.io;
+package org.evojoint.netfile;
 
+import org.evojoint.io.Json;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;

@@ -1,4 +1,4 @@
-package org.evojoint.io;
+package org.evojoint.netfile;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -23,6 +23,9 @@ import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.io.AtomicFiles;
+import org.evojoint.io.InputFileException;
+import org.evojoint.io.Json;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
 import org.evojoint.network.NodeRole;

@@ -1,5 +1,7 @@
-package org.evojoint.io;
+package org.evojoint.netfile;
 
+import org.evojoint.io.InputFileException;
+import org.evojoint.io.Json;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 

@@ -1,4 +1,4 @@
-package org.evojoint.io;
+package org.evojoint.netfile;
 
 import java.util.ArrayList;
 import java.util.Collections;
