@@ -13,7 +13,7 @@ import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.dataset.TargetKind;
-import org.evojoint.experiment.RunSummary;
+import org.evojoint.experiment.ErrorReportJson;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.ErrorReport;
@@ -65,7 +65,7 @@ class CliEvalTest {
             ErrorReport e = expected(f, s, Metrics.DEFAULT_THRESHOLD_DEG);
             JsonNode m = j.get(s.label());
 
-            assertThat(Json.write(m)).isEqualTo(Json.write(RunSummary.metrics(e))); // text: exact doubles
+            assertThat(Json.write(m)).isEqualTo(Json.write(ErrorReportJson.of(e))); // text: exact doubles
             assertThat(m.get("patterns").asInt()).isEqualTo(f.data().split(s).size());
             assertThat(m.get("sse").asDouble()).isEqualTo(e.sse());
             assertThat(m.get("meanAngularDeg").asDouble()).isEqualTo(e.meanAngularDeg());
@@ -102,7 +102,7 @@ class CliEvalTest {
 
         JsonNode test = Json.parse(r.out()).get("test");
 
-        assertThat(Json.write(test)).isEqualTo(Json.write(RunSummary.metrics(expected(correction, Split.TEST, 45))));
+        assertThat(Json.write(test)).isEqualTo(Json.write(ErrorReportJson.of(expected(correction, Split.TEST, 45))));
         assertThat(test.get("thresholdDeg").asDouble()).isEqualTo(45);
         assertThat(CliRun.of("eval", correction.net(), "--data", correction.csv(), "--threshold", "0.5").out())
                 .contains("more than 0.5 deg");

@@ -88,7 +88,8 @@ class GeneticAlgorithmTest {
             }
 
             @Override
-            public void generationCompleted(GenerationStats stats, EvolutionState state) {
+            public void generationCompleted(Generation g, EvolutionState state) {
+                GenerationStats stats = g.stats();
                 assertThat(state.generation()).isEqualTo(completed.getAndIncrement());
                 for (Individual i : state.population()) {
                     if (i.fitness() > bestSeen[0]) {
@@ -184,9 +185,9 @@ class GeneticAlgorithmTest {
             for (Individual parent : parents) {
                 if (parent.genome().equals(child.genome())) {
                     Evaluation e = parent.evaluation();
-                    double[] again = c.training().trainer().train(e.topology(), e.params(), p.training(),
+                    double[] again = c.training().trainer().train(e.topology(), e.network().parameters(), p.training(),
                             e.epochBudget(), e.initialStep()).params();
-                    continued |= java.util.Arrays.equals(again, child.evaluation().params());
+                    continued |= java.util.Arrays.equals(again, child.evaluation().network().parameters());
                 }
             }
             assertThat(continued).as("child %s continues a parent's training", child.genome()).isTrue();

@@ -6,6 +6,7 @@ import org.evojoint.config.RunConfig;
 import org.evojoint.genome.BitGenome;
 import org.evojoint.network.Activation;
 import org.evojoint.network.BatchKernel;
+import org.evojoint.network.Network;
 import org.evojoint.network.Topology;
 import org.evojoint.testing.TinyRuns;
 import org.evojoint.training.TrainingResult;
@@ -29,7 +30,7 @@ class LamarckianInheritanceTest {
         for (int i = 0; i < pp.length; i++) {
             pp[i] = 100 + i;
         }
-        Evaluation pe = new Evaluation(parent, pp, 0.5, 1, 1, 1, 10, 10, 0.1);
+        Evaluation pe = new Evaluation(Network.of(parent, pp), 0.5, 1, 1, 1, 10, 10, 0.1);
         double[] init = new double[child.parameterCount()];
         java.util.Arrays.fill(init, -1);
 
@@ -61,12 +62,12 @@ class LamarckianInheritanceTest {
         Evaluation fresh = ev.evaluate(new PopulationEvaluator.Candidate(g, null, null), 1, 0);
 
         // the Lamarckian child is exactly "train the parent's trained weights again"
-        TrainingResult again = c.training().trainer().train(parent.topology(), parent.params(), problem.training(),
+        TrainingResult again = c.training().trainer().train(parent.topology(), parent.network().parameters(), problem.training(),
                 parent.epochBudget(), parent.initialStep());
-        assertThat(lamarck.params()).isEqualTo(again.params());
+        assertThat(lamarck.network().parameters()).isEqualTo(again.params());
         assertThat(lamarck.validationSse()).isEqualTo(new BatchKernel(parent.topology())
                 .sse(again.params(), problem.validation()));
-        assertThat(fresh.params()).isNotEqualTo(lamarck.params());
+        assertThat(fresh.network().parameters()).isNotEqualTo(lamarck.network().parameters());
         assertThat(lamarck.fitness()).isNotEqualTo(fresh.fitness());
         // further training from trained weights does better on the training set than starting over
         assertThat(lamarck.trainingMse()).isLessThan(parent.trainingMse());
@@ -83,9 +84,9 @@ class LamarckianInheritanceTest {
         Evaluation b = ev.evaluate(new PopulationEvaluator.Candidate(g, null, null), 2, 3);
         Evaluation other = ev.evaluate(new PopulationEvaluator.Candidate(g, null, null), 2, 4);
 
-        assertThat(a.params()).isEqualTo(b.params());
+        assertThat(a.network().parameters()).isEqualTo(b.network().parameters());
         assertThat(a.fitness()).isEqualTo(b.fitness());
-        assertThat(other.params()).isNotEqualTo(a.params());
+        assertThat(other.network().parameters()).isNotEqualTo(a.network().parameters());
         assertThat(a.fitness()).isEqualTo(problem.fitness().of(a.validationSse(), a.links()));
         assertThat(a.validationMse()).isEqualTo(a.validationSse() / (problem.validation().size() * 4.0));
     }

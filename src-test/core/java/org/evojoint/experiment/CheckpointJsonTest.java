@@ -49,7 +49,7 @@ class CheckpointJsonTest {
 
     @Test
     void roundTripIsExact() throws Exception {
-        String text = Json.write(CheckpointJson.toJson(state, "abc123"));
+        String text = Json.write(CheckpointJson.toJson(state, "abc123", "ds"));
 
         EvolutionState back = CheckpointJson.fromJson(Json.parse(text), problem.layout(), SOURCE);
 
@@ -60,7 +60,7 @@ class CheckpointJsonTest {
         }
         assertThat(back.population().get(0).evaluation().topology())
                 .isEqualTo(state.population().get(0).evaluation().topology());
-        assertThat(Json.write(CheckpointJson.toJson(back, "abc123"))).isEqualTo(text);
+        assertThat(Json.write(CheckpointJson.toJson(back, "abc123", "ds"))).isEqualTo(text);
         assertThat(CheckpointJson.digest(Json.parse(text))).isEqualTo("abc123");
     }
 
@@ -69,7 +69,7 @@ class CheckpointJsonTest {
         RunConfig c = TinyRuns.config(41, "\"generations\": 4, \"evolveTemplates\": true, \"evolveActivations\": true,"
                 + " \"evolveInitialStep\": true, \"initialDensity\": 0.7");
         GeneticAlgorithm ga = new GeneticAlgorithm(problem, c.evolution());
-        EvolutionState back = CheckpointJson.fromJson(Json.parse(Json.write(CheckpointJson.toJson(state, ""))),
+        EvolutionState back = CheckpointJson.fromJson(Json.parse(Json.write(CheckpointJson.toJson(state, "", ""))),
                 problem.layout(), SOURCE);
 
         EvolutionState fromCheckpoint = ga.next(back, pool, EvolutionListener.NONE);
@@ -80,7 +80,7 @@ class CheckpointJsonTest {
 
     @Test
     void damagedCheckpointsAreInputFileErrors() throws Exception {
-        ObjectNode good = CheckpointJson.toJson(state, "d");
+        ObjectNode good = CheckpointJson.toJson(state, "d", "ds");
 
         ObjectNode wrongFormat = good.deepCopy().put("format", "something-else");
         ObjectNode shortRng = good.deepCopy();
@@ -93,8 +93,36 @@ class CheckpointJsonTest {
         ((ArrayNode) lostHistory.get("history")).remove(0);
 
         for (ObjectNode bad : new ObjectNode[] {wrongFormat, shortRng, badGenome, wrongParams, lostHistory}) {
+            CheckpointJson.withChecksum(bad); // well-formed damage with a matching checksum: the reader catches it
             assertThatThrownBy(() -> CheckpointJson.fromJson(bad, problem.layout(), SOURCE))
                     .isInstanceOf(InputFileException.class).hasMessageStartingWith("checkpoint.json: unreadable");
         }
+    }
+
+    @Test
+    void aWellFormedButAlteredCheckpointIsRefusedByItsChecksum() throws Exception {
+        ObjectNode good = CheckpointJson.toJson(state, "d", "ds");
+        ObjectNode fitter = good.deepCopy();
+        ((ObjectNode) fitter.get("population").get(0)).put("fitness", 0.99);
+        ObjectNode otherRng = good.deepCopy();
+        ((ArrayNode) otherRng.get("rngState")).set(0, new com.fasterxml.jackson.databind.node.TextNode("12345"));
+        ObjectNode noChecksum = good.deepCopy();
+        noChecksum.remove("checksum");
+
+        for (ObjectNode altered : new ObjectNode[] {fitter, otherRng, noChecksum}) {
+            // each would read as a valid state: without the checksum, resuming would give another result
+            assertThatThrownBy(() -> CheckpointJson.fromJson(altered, problem.layout(), SOURCE))
+                    .isInstanceOf(InputFileException.class).hasMessageStartingWith("checkpoint.json: ")
+                    .hasMessageContaining("checksum does not match").hasMessageNotContaining("\n");
+        }
+        // whitespace and key order are not content: the checksum is over the canonical form
+        ObjectNode reordered = com.fasterxml.jackson.databind.node.JsonNodeFactory.instance.objectNode();
+        java.util.List<String> keys = new java.util.ArrayList<>();
+        good.fieldNames().forEachRemaining(keys::add);
+        java.util.Collections.reverse(keys);
+        keys.forEach(k -> reordered.set(k, good.get(k)));
+        EvolutionState back = CheckpointJson.fromJson(Json.parse(Json.mapper().writeValueAsString(reordered)),
+                problem.layout(), SOURCE);
+        assertThat(TinyRuns.fingerprint(back)).isEqualTo(TinyRuns.fingerprint(state));
     }
 }

@@ -15,7 +15,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.evojoint.config.RunConfig;
 import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.evolution.EvolutionState;
-import org.evojoint.evolution.GenerationStats;
+import org.evojoint.evolution.Generation;
 import org.evojoint.io.InputFileException;
 import org.evojoint.io.Json;
 import org.evojoint.testing.TinyRuns;
@@ -31,7 +31,7 @@ class EvolutionRunResumeTest {
     private static EvolutionListener crashAfter(int at) {
         return new EvolutionListener() {
             @Override
-            public void generationCompleted(GenerationStats stats, EvolutionState state) {
+            public void generationCompleted(Generation g, EvolutionState state) {
                 if (state.generation() == at) {
                     throw new IllegalStateException("simulated crash after generation " + at);
                 }
@@ -42,19 +42,21 @@ class EvolutionRunResumeTest {
     @Test
     void crashedAndResumedRunEqualsAnUninterruptedOne(@TempDir Path tmp) throws Exception {
         Path whole = tmp.resolve("whole"), crashed = tmp.resolve("crashed");
-        EvolutionRun.create(CONFIG, whole, false).run(1, EvolutionListener.NONE);
-        EvolutionRun first = EvolutionRun.create(CONFIG, crashed, false);
-
-        Throwable t = catchThrowable(() -> first.run(2, crashAfter(1)));
+        evolve(CONFIG, whole, 1);
+        Throwable t;
+        try (EvolutionRun first = EvolutionRun.create(CONFIG, crashed, false)) {
+            t = catchThrowable(() -> first.run(2, crashAfter(1)));
+            assertThat(first.isComplete()).isFalse();
+        }
 
         assertThat(t).hasMessageContaining("simulated crash");
         assertThat(crashed.resolve(EvolutionRun.BEST_NET)).doesNotExist();
-        assertThat(first.isComplete()).isFalse();
-        EvolutionRun reopened = EvolutionRun.open(crashed);
-        assertThat(reopened.checkpoint().generation()).isEqualTo(1);
-        assertThat(lines(crashed.resolve(EvolutionRun.GENERATIONS))).hasSize(1 + 2);
+        try (EvolutionRun reopened = EvolutionRun.open(crashed)) {
+            assertThat(reopened.checkpoint().generation()).isEqualTo(1);
+            assertThat(lines(crashed.resolve(EvolutionRun.GENERATIONS))).hasSize(1 + 2);
 
-        reopened.run(3, EvolutionListener.NONE);
+            reopened.run(3, EvolutionListener.NONE);
+        }
 
         assertSameResults(whole, crashed);
     }
@@ -62,40 +64,47 @@ class EvolutionRunResumeTest {
     @Test
     void interruptedAndResumedRunEqualsAnUninterruptedOne(@TempDir Path tmp) throws Exception {
         Path whole = tmp.resolve("whole"), stopped = tmp.resolve("stopped");
-        EvolutionRun.create(CONFIG, whole, false).run(2, EvolutionListener.NONE);
+        evolve(CONFIG, whole, 2);
         EvolutionListener interrupter = new EvolutionListener() {
             @Override
-            public void generationCompleted(GenerationStats stats, EvolutionState state) {
+            public void generationCompleted(Generation g, EvolutionState state) {
                 if (state.generation() == 0) {
                     Thread.currentThread().interrupt();
                 }
             }
         };
 
-        Throwable t = catchThrowable(() -> EvolutionRun.create(CONFIG, stopped, false).run(1, interrupter));
+        Throwable t;
+        try (EvolutionRun run = EvolutionRun.create(CONFIG, stopped, false)) {
+            t = catchThrowable(() -> run.run(1, interrupter));
+        }
 
         assertThat(t).isInstanceOf(InterruptedException.class);
         // like every method that throws InterruptedException, the run has consumed the interrupt
         assertThat(Thread.interrupted()).isFalse();
-        EvolutionRun.open(stopped).run(1, EvolutionListener.NONE);
+        try (EvolutionRun run = EvolutionRun.open(stopped)) {
+            run.run(1, EvolutionListener.NONE);
+        }
         assertSameResults(whole, stopped);
     }
 
     @Test
     void resumingACompletedCheckpointOnlyWritesTheResults(@TempDir Path tmp) throws Exception {
         Path dir = tmp.resolve("run");
-        EvolutionRun.create(CONFIG, dir, false).run(2, EvolutionListener.NONE);
+        evolve(CONFIG, dir, 2);
         byte[] net = Files.readAllBytes(dir.resolve(EvolutionRun.BEST_NET));
         Files.delete(dir.resolve(EvolutionRun.BEST_NET));
         Files.delete(dir.resolve(EvolutionRun.SUMMARY));
         List<Integer> started = new ArrayList<>();
 
-        EvolutionRun.open(dir).run(1, new EvolutionListener() {
-            @Override
-            public void generationStarted(int generation, int generations) {
-                started.add(generation);
-            }
-        });
+        try (EvolutionRun run = EvolutionRun.open(dir)) {
+            run.run(1, new EvolutionListener() {
+                @Override
+                public void generationStarted(int generation, int generations) {
+                    started.add(generation);
+                }
+            });
+        }
 
         assertThat(started).isEmpty();
         assertThat(Files.readAllBytes(dir.resolve(EvolutionRun.BEST_NET))).isEqualTo(net);
@@ -104,28 +113,32 @@ class EvolutionRunResumeTest {
     @Test
     void aReformattedConfigStillResumesButAnEditedOneIsRefused(@TempDir Path tmp) throws Exception {
         Path dir = tmp.resolve("run");
-        EvolutionRun run = EvolutionRun.create(CONFIG, dir, false);
-        catchThrowable(() -> run.run(1, crashAfter(0)));
+        try (EvolutionRun run = EvolutionRun.create(CONFIG, dir, false)) {
+            catchThrowable(() -> run.run(1, crashAfter(0)));
+        }
         Path config = dir.resolve(EvolutionRun.CONFIG);
         JsonNode root = Json.readTree(config);
         // whitespace and key order do not matter: the digest is over the resolved configuration
         Files.writeString(config, Json.mapper().writeValueAsString(root));
-        assertThat(EvolutionRun.open(dir).checkpoint().generation()).isZero();
+        try (EvolutionRun reformatted = EvolutionRun.open(dir)) {
+            assertThat(reformatted.checkpoint().generation()).isZero();
+        }
 
         ((ObjectNode) root.get("evolution")).put("generations", 5);
         Files.writeString(config, Json.write(root));
 
-        EvolutionRun edited = EvolutionRun.open(dir);
-        assertThatThrownBy(edited::checkpoint).isInstanceOf(InputFileException.class)
-                .hasMessageStartingWith(dir.resolve(EvolutionRun.CHECKPOINT).toString())
-                .hasMessageContaining("different configuration").hasMessageNotContaining("\n");
-        assertThatThrownBy(() -> edited.run(1, EvolutionListener.NONE)).isInstanceOf(InputFileException.class);
+        try (EvolutionRun edited = EvolutionRun.open(dir)) {
+            assertThatThrownBy(edited::checkpoint).isInstanceOf(InputFileException.class)
+                    .hasMessageStartingWith(dir.resolve(EvolutionRun.CHECKPOINT).toString())
+                    .hasMessageContaining("different configuration").hasMessageNotContaining("\n");
+            assertThatThrownBy(() -> edited.run(1, EvolutionListener.NONE)).isInstanceOf(InputFileException.class);
+        }
     }
 
     @Test
     void aNonEmptyDirectoryIsRefusedUnlessForced(@TempDir Path tmp) throws Exception {
         Path dir = tmp.resolve("run");
-        EvolutionRun.create(CONFIG, dir, false).run(1, EvolutionListener.NONE);
+        evolve(CONFIG, dir, 1);
         Files.writeString(dir.resolve("notes.txt"), "keep me");
         Files.writeString(dir.resolve("checkpoint.json.bak"), "mine too");
 
@@ -137,7 +150,7 @@ class EvolutionRunResumeTest {
         assertThatThrownBy(() -> EvolutionRun.create(CONFIG, other, false))
                 .isInstanceOf(RunDirectory.NotEmptyException.class);
 
-        EvolutionRun.create(TinyRuns.config(32, ""), dir, true);
+        EvolutionRun.create(TinyRuns.config(32, ""), dir, true).close();
 
         for (String f : List.of(EvolutionRun.CHECKPOINT, EvolutionRun.GENERATIONS, EvolutionRun.BEST_NET,
                 EvolutionRun.SUMMARY)) {
@@ -145,8 +158,10 @@ class EvolutionRunResumeTest {
         }
         assertThat(dir.resolve("notes.txt")).hasContent("keep me");
         assertThat(dir.resolve("checkpoint.json.bak")).hasContent("mine too");
-        assertThat(EvolutionRun.open(dir).config()).isEqualTo(TinyRuns.config(32, ""));
-        assertThat(EvolutionRun.open(dir).checkpoint()).isNull();
+        try (EvolutionRun run = EvolutionRun.open(dir)) {
+            assertThat(run.config()).isEqualTo(TinyRuns.config(32, ""));
+            assertThat(run.checkpoint()).isNull();
+        }
     }
 
     @Test
@@ -154,8 +169,8 @@ class EvolutionRunResumeTest {
         Path empty = tmp.resolve("empty");
         Files.createDirectories(empty);
 
-        EvolutionRun.create(CONFIG, empty, false);
-        EvolutionRun.create(CONFIG, tmp.resolve("a/b"), false);
+        EvolutionRun.create(CONFIG, empty, false).close();
+        EvolutionRun.create(CONFIG, tmp.resolve("a/b"), false).close();
 
         assertThat(empty.resolve(EvolutionRun.CONFIG)).exists();
         assertThat(tmp.resolve("a/b").resolve(EvolutionRun.CONFIG)).exists();
@@ -163,6 +178,13 @@ class EvolutionRunResumeTest {
         assertThatThrownBy(() -> EvolutionRun.create(CONFIG, tmp.resolve("file"), true))
                 .isInstanceOf(InputFileException.class);
         assertThatThrownBy(() -> EvolutionRun.open(tmp.resolve("nowhere"))).isInstanceOf(InputFileException.class);
+    }
+
+    /** A whole run in {@code dir}, closed. */
+    static EvolutionResult evolve(RunConfig config, Path dir, int threads) throws InterruptedException {
+        try (EvolutionRun run = EvolutionRun.create(config, dir, false)) {
+            return run.run(threads, EvolutionListener.NONE);
+        }
     }
 
     private static void assertSameResults(Path a, Path b) throws Exception {
@@ -200,7 +222,7 @@ class EvolutionRunResumeTest {
 
     private static ObjectNode checkpointWithoutTimes(Path dir) {
         ObjectNode c = (ObjectNode) Json.readTree(dir.resolve(EvolutionRun.CHECKPOINT));
-        c.remove("elapsedSeconds");
+        c.remove(List.of("elapsedSeconds", "checksum")); // the checksum covers the times
         for (JsonNode h : c.get("history")) {
             ((ObjectNode) h).remove(List.of("seconds", "elapsedSeconds"));
         }

@@ -15,7 +15,7 @@ import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
-import org.evojoint.experiment.RunSummary;
+import org.evojoint.experiment.ErrorReportJson;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.testing.Samples;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -48,7 +48,7 @@ class SampleNetsTest {
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             JsonNode recorded = provenance.get("metrics").get(s.label());
-            JsonNode now = RunSummary.metrics(Metrics.evaluate(set, net.network().forward(set.inputs(), set.size()),
+            JsonNode now = ErrorReportJson.of(Metrics.evaluate(set, net.network().forward(set.inputs(), set.size()),
                     net.target(), net.limbAxis(), recorded.get("thresholdDeg").asDouble()));
             // as text: the recorded numbers were written as shortest round-trip decimals, so equal text is equal bits
             assertThat(now.toString()).as("%s, %s split", file.getFileName(), s.label())

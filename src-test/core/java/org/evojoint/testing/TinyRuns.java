@@ -87,7 +87,7 @@ public final class TinyRuns {
             sb.append(' ').append(bits(v));
         }
         sb.append(' ').append(e.epochs()).append('/').append(e.epochBudget()).append(" params");
-        for (double p : e.params()) {
+        for (double p : e.network().parameters()) {
             sb.append(' ').append(bits(p));
         }
         sb.append('\n');

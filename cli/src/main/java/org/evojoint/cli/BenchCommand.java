@@ -19,7 +19,9 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
+import org.evojoint.dataset.Split;
 import org.evojoint.evolution.EvolutionListener;
+import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
@@ -154,10 +156,12 @@ final class BenchCommand implements Callable<Integer> {
         Path dir = Files.createTempDirectory("evojoint-bench");
         try {
             long t0 = System.nanoTime();
-            EvolutionRun run = EvolutionRun.create(rc, dir, false);
-            ObjectNode summary = run.run(Runtime.getRuntime().availableProcessors(), EvolutionListener.NONE);
+            EvolutionResult result;
+            try (EvolutionRun run = EvolutionRun.create(rc, dir, false)) {
+                result = run.run(Runtime.getRuntime().availableProcessors(), EvolutionListener.NONE);
+            }
             double seconds = (System.nanoTime() - t0) / 1e9;
-            double pyth = summary.get("metrics").get("test").get("meanPythagorean").asDouble();
+            double pyth = result.metrics().get(Split.TEST).meanPythagorean();
             o.put("seconds", seconds);
             o.put("threads", Runtime.getRuntime().availableProcessors());
             o.put("testMeanPythagorean", pyth);

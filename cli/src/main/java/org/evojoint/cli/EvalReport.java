@@ -8,7 +8,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.dataset.Split;
-import org.evojoint.experiment.RunSummary;
+import org.evojoint.experiment.ErrorReportJson;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.Confusion;
 import org.evojoint.metrics.ErrorReport;
@@ -47,7 +47,7 @@ final class EvalReport {
     /** {@code {"train": {metrics}, "validation": ..., "test": ...}}, non-empty splits only. */
     static ObjectNode json(Map<Split, ErrorReport> reports) {
         ObjectNode o = JsonNodeFactory.instance.objectNode();
-        reports.forEach((s, r) -> o.set(s.label(), RunSummary.metrics(r)));
+        reports.forEach((s, r) -> o.set(s.label(), ErrorReportJson.of(r)));
         return o;
     }
 }

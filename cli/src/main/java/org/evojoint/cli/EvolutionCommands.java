@@ -3,21 +3,51 @@ package org.evojoint.cli;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Locale;
+import java.util.function.Supplier;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.node.ObjectNode;
-
+import org.evojoint.config.RunConfig;
 import org.evojoint.evolution.EvolutionListener;
+import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.experiment.ResultJson;
 import org.evojoint.experiment.RunDirectory;
 import org.evojoint.io.Json;
 
 import picocli.CommandLine.Model.CommandSpec;
 
-/** What {@code evolve} and {@code resume} share: running with progress, interrupts, and the final report. */
+/** What {@code evolve} and {@code resume} share: opening the run, progress, interrupts, and the final report. */
 final class EvolutionCommands {
 
     private EvolutionCommands() {
+    }
+
+    /** Opens a run for writing: its lock taken, leftover temporary files removed and reported on stderr. */
+    static EvolutionRun openForWriting(CommandSpec spec, Supplier<EvolutionRun> opener) {
+        EvolutionRun run;
+        try {
+            run = opener.get();
+        } catch (RunDirectory.NotEmptyException | RunDirectory.LockedException e) {
+            throw new CliException(ExitCodes.OUTPUT_EXISTS, e.getMessage());
+        }
+        if (!run.removedTemporaryFiles().isEmpty()) {
+            PrintWriter err = spec.commandLine().getErr();
+            err.println("evojoint: removed " + run.removedTemporaryFiles().size() + " temporary file(s) that an"
+                    + " interrupted write left in " + run.directory() + ": " + names(run));
+            err.flush();
+        }
+        return run;
+    }
+
+    private static String names(EvolutionRun run) {
+        StringBuilder sb = new StringBuilder();
+        for (Path p : run.removedTemporaryFiles()) {
+            sb.append(sb.length() == 0 ? "" : ", ").append(p.getFileName());
+        }
+        return sb.toString();
+    }
+
+    static EvolutionRun create(CommandSpec spec, RunConfig config, Path dir, boolean force) {
+        return openForWriting(spec, () -> EvolutionRun.create(config, dir, force));
     }
 
     static int execute(CommandSpec spec, EvolutionRun run, RunOptions options, boolean json) {
@@ -33,9 +63,9 @@ final class EvolutionCommands {
             err.flush();
         });
         Runtime.getRuntime().addShutdownHook(hook);
-        ObjectNode summary;
+        EvolutionResult result;
         try {
-            summary = run.run(threads, progress == null ? EvolutionListener.NONE : progress);
+            result = run.run(threads, progress == null ? EvolutionListener.NONE : progress);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new CliException(ExitCodes.INTERRUPTED, "interrupted; resume with ./evojoint resume " + dir);
@@ -49,31 +79,20 @@ final class EvolutionCommands {
                 progress.finish();
             }
         }
-        report(spec.commandLine().getOut(), summary, dir, json);
+        report(spec.commandLine().getOut(), result, dir, json);
         return ExitCodes.OK;
     }
 
-    static void report(PrintWriter out, JsonNode summary, Path dir, boolean json) {
+    static void report(PrintWriter out, EvolutionResult r, Path dir, boolean json) {
         if (json) {
-            out.print(Json.write(summary));
+            out.print(Json.write(ResultJson.summary(r)));
             return;
         }
-        JsonNode net = summary.get("network");
         out.printf(Locale.ROOT, "best network: generation %d, fitness %.6f, %d hidden nodes, %d links, %d epochs%n",
-                summary.get("bestGeneration").asInt(), summary.get("fitness").asDouble(), net.get("hidden").asInt(),
-                net.get("links").asInt(), net.get("epochs").asInt());
-        RunReport.metricsTable(out, summary.get("metrics"));
-        out.printf(Locale.ROOT, "%d generations of %d in %s (%d threads)%n", summary.get("generations").asInt(),
-                summary.get("population").asInt(), Progress.clock(summary.get("wallSeconds").asDouble()),
-                summary.get("threads").asInt());
+                r.bestGeneration(), r.fitness(), r.hidden(), r.links(), r.epochs());
+        RunReport.metricsTable(out, r.metrics());
+        out.printf(Locale.ROOT, "%d generations of %d in %s (%d threads)%n", r.generations(), r.population(),
+                Progress.clock(r.wallSeconds()), r.threads());
         out.println("wrote " + dir.resolve(EvolutionRun.BEST_NET) + " and " + dir.resolve(EvolutionRun.SUMMARY));
-    }
-
-    static EvolutionRun create(org.evojoint.config.RunConfig config, Path dir, boolean force) {
-        try {
-            return EvolutionRun.create(config, dir, force);
-        } catch (RunDirectory.NotEmptyException e) {
-            throw new CliException(ExitCodes.OUTPUT_EXISTS, e.getMessage());
-        }
     }
 }

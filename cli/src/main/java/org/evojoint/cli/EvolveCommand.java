@@ -5,6 +5,7 @@ import java.util.concurrent.Callable;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
+import org.evojoint.experiment.EvolutionRun;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -35,7 +36,8 @@ final class EvolveCommand implements Callable<Integer> {
     @Option(names = "--generations", paramLabel = "G", description = "Override evolution.generations.")
     Integer generations;
 
-    @Option(names = {"-f", "--force"}, description = "Start a new run even if DIR is not empty (its run files are replaced).")
+    @Option(names = {"-f", "--force"},
+            description = "Start a new run even if DIR is not empty (its run files are replaced; refused while another run writes there).")
     boolean force;
 
     @Option(names = "--json", description = "Print the summary as JSON.")
@@ -57,6 +59,8 @@ final class EvolveCommand implements Callable<Integer> {
             rc = rc.withEvolution(rc.evolution().withGenerations(generations));
         }
         options.threads();
-        return EvolutionCommands.execute(spec, EvolutionCommands.create(rc, out, force), options, json);
+        try (EvolutionRun run = EvolutionCommands.create(spec, rc, out, force)) {
+            return EvolutionCommands.execute(spec, run, options, json);
+        }
     }
 }

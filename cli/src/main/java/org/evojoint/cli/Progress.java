@@ -5,6 +5,7 @@ import java.util.Locale;
 
 import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.evolution.EvolutionState;
+import org.evojoint.evolution.Generation;
 import org.evojoint.evolution.GenerationStats;
 
 /**
@@ -53,7 +54,8 @@ final class Progress implements EvolutionListener {
     }
 
     @Override
-    public synchronized void generationCompleted(GenerationStats s, EvolutionState state) {
+    public synchronized void generationCompleted(Generation g, EvolutionState state) {
+        GenerationStats s = g.stats();
         bestEver = s.bestEverFitness();
         if (terminal) {
             draw(s.generation() + 1, 0, 1);

@@ -4,7 +4,7 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.evojoint.experiment.EvolutionRun;
-import org.evojoint.io.Json;
+import org.evojoint.experiment.RunView;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -33,13 +33,16 @@ final class ResumeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        EvolutionRun run = EvolutionRun.open(dir);
-        if (run.isComplete()) {
-            spec.commandLine().getErr().println("evojoint: the run in " + dir + " is already complete");
-            EvolutionCommands.report(spec.commandLine().getOut(), Json.readTree(dir.resolve(EvolutionRun.SUMMARY)),
-                    dir, json);
-            return ExitCodes.OK;
+        try (EvolutionRun run = EvolutionCommands.openForWriting(spec, () -> EvolutionRun.open(dir))) {
+            if (run.isComplete()) {
+                RunView view = RunView.read(dir);
+                if (view.isComplete()) {
+                    spec.commandLine().getErr().println("evojoint: the run in " + dir + " is already complete");
+                    EvolutionCommands.report(spec.commandLine().getOut(), view.result().orElseThrow(), dir, json);
+                    return ExitCodes.OK;
+                }
+            }
+            return EvolutionCommands.execute(spec, run, options, json);
         }
-        return EvolutionCommands.execute(spec, run, options, json);
     }
 }

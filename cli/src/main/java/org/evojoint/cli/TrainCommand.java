@@ -5,16 +5,16 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
-import com.fasterxml.jackson.databind.node.ObjectNode;
-
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
-import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.experiment.ResultJson;
 import org.evojoint.experiment.RunDirectory;
 import org.evojoint.experiment.TrainingRun;
+import org.evojoint.experiment.TrainingSummary;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Network;
@@ -73,7 +73,13 @@ final class TrainCommand implements Callable<Integer> {
         if (d.train().isEmpty()) {
             throw new CliException(ExitCodes.BAD_INPUT, (data != null ? data : config) + ": there are no train patterns");
         }
-        ObjectNode summary;
+        TargetKind inferred = data != null ? d.all().inferTarget() : null;
+        if (inferred != null && inferred != rc.dataset().target()) {
+            // the net would learn targets of one kind and be labelled with the other: refused, as eval does
+            throw new CliException(ExitCodes.BAD_INPUT, data + ": its targets are " + inferred.label()
+                    + " quaternions, but the configuration's dataset.target is " + rc.dataset().target().label());
+        }
+        TrainingSummary summary;
         try {
             summary = TrainingRun.run(rc, d, init, seed != null ? seed : rc.evolution().seed(), out, force);
         } catch (RunDirectory.NotEmptyException e) {
@@ -81,14 +87,13 @@ final class TrainCommand implements Callable<Integer> {
         }
         PrintWriter w = spec.commandLine().getOut();
         if (json) {
-            w.print(Json.write(summary));
+            w.print(Json.write(ResultJson.summary(summary)));
             return ExitCodes.OK;
         }
         w.printf(Locale.ROOT, "trained %d hidden nodes, %d links for %d epochs%s in %.2f s; training MSE %.4e%n",
-                summary.get("hidden").asInt(), summary.get("links").asInt(), summary.get("epochs").asInt(),
-                summary.get("stopped").asBoolean() ? " (stopping error reached)" : "",
-                summary.get("seconds").asDouble(), summary.get("trainingMse").asDouble());
-        RunReport.metricsTable(w, summary.get("metrics"));
+                summary.hidden(), summary.links(), summary.epochs(),
+                summary.stopped() ? " (stopping error reached)" : "", summary.seconds(), summary.trainingMse());
+        RunReport.metricsTable(w, summary.metrics());
         w.println("wrote " + out.resolve(TrainingRun.NET) + " and " + out.resolve(TrainingRun.CURVE));
         return ExitCodes.OK;
     }

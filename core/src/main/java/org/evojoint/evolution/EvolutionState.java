@@ -5,7 +5,8 @@ import java.util.List;
 /**
  * Everything a run needs to continue after generation {@link #generation()}: the evaluated population, the
  * state of the GA's random generator, the best individual so far and the statistics history. A checkpoint is
- * this state written to disk; resuming from it gives exactly the results of an uninterrupted run.
+ * this state written to disk; resuming from it gives exactly the results of an uninterrupted run. Immutable:
+ * the lists are copied, individuals are immutable, the generator state is copied in and out.
  *
  * @param generation     the last evaluated generation (0 is the initial population)
  * @param population     the evaluated individuals of that generation, in order
@@ -22,5 +23,16 @@ public record EvolutionState(int generation, List<Individual> population, long[]
         population = List.copyOf(population);
         history = List.copyOf(history);
         rngState = rngState.clone();
+    }
+
+    /** A copy of the generator's state words. */
+    @Override
+    public long[] rngState() {
+        return rngState.clone();
+    }
+
+    /** The last evaluated generation's members, in population order. */
+    public Generation lastGeneration() {
+        return Generation.of(history.get(history.size() - 1), population);
     }
 }

@@ -37,9 +37,7 @@ public final class GeneticAlgorithm {
         this.evo = evo;
         this.evaluator = new PopulationEvaluator(problem, evo.seed());
         this.selector = new TournamentSelector(evo.tournamentSize(), evo.winProbability());
-        int length = problem.layout().length();
-        double rate = Double.isNaN(evo.mutationRate()) ? (length == 0 ? 0 : 1.0 / length) : evo.mutationRate();
-        this.mutation = new BitFlipMutation(rate);
+        this.mutation = new BitFlipMutation(mutationRate(evo, problem.layout().length()));
         this.clock = clock;
     }
 
@@ -48,8 +46,18 @@ public final class GeneticAlgorithm {
         return mutation.rate();
     }
 
+    /** The per-bit mutation rate {@code evo} gives a genome of {@code length} bits. */
+    public static double mutationRate(EvolutionConfig evo, int length) {
+        return Double.isNaN(evo.mutationRate()) ? (length == 0 ? 0 : 1.0 / length) : evo.mutationRate();
+    }
+
     /** Creates and evaluates the initial population (generation 0). */
     public EvolutionState start(ExecutorService executor, EvolutionListener listener) throws InterruptedException {
+        return start(executor, listener, new RunControl());
+    }
+
+    private EvolutionState start(ExecutorService executor, EvolutionListener listener, RunControl control)
+            throws InterruptedException {
         long t0 = clock.getAsLong();
         listener.generationStarted(0, evo.generations());
         Rng rng = Rng.stream(evo.seed(), 0);
@@ -57,13 +65,18 @@ public final class GeneticAlgorithm {
         for (int i = 0; i < evo.population(); i++) {
             candidates.add(new PopulationEvaluator.Candidate(problem.layout().random(rng, evo.initialDensity()), null, null));
         }
-        List<Individual> pop = evaluator.evaluate(candidates, 0, executor, listener);
+        List<Individual> pop = evaluator.evaluate(candidates, 0, executor, listener, control);
         return complete(0, pop, rng, null, -1, List.of(), 0, t0, listener);
     }
 
     /** Breeds and evaluates the generation after {@code s}. */
     public EvolutionState next(EvolutionState s, ExecutorService executor, EvolutionListener listener)
             throws InterruptedException {
+        return next(s, executor, listener, new RunControl());
+    }
+
+    private EvolutionState next(EvolutionState s, ExecutorService executor, EvolutionListener listener,
+                                RunControl control) throws InterruptedException {
         long t0 = clock.getAsLong();
         int gen = s.generation() + 1;
         listener.generationStarted(gen, evo.generations());
@@ -91,19 +104,41 @@ public final class GeneticAlgorithm {
                 next.add(new PopulationEvaluator.Candidate(cb, null, evo.lamarckian() ? b.evaluation() : null));
             }
         }
-        List<Individual> pop = evaluator.evaluate(next, gen, executor, listener);
+        List<Individual> pop = evaluator.evaluate(next, gen, executor, listener, control);
         return complete(gen, pop, rng, s.best(), s.bestGeneration(), s.history(), s.elapsedSeconds(), t0, listener);
     }
 
     /** Runs from {@code state} (null: from scratch) until {@code evolution.generations} generations are done. */
     public EvolutionState run(EvolutionState state, ExecutorService executor, EvolutionListener listener)
             throws InterruptedException {
-        EvolutionState s = state == null ? start(executor, listener) : state;
-        while (s.generation() + 1 < evo.generations()) {
-            if (Thread.interrupted()) { // consumed, as by every method that throws InterruptedException
-                throw new InterruptedException();
+        return run(state, executor, listener, new RunControl());
+    }
+
+    /**
+     * Runs from {@code state} (null: from scratch) until {@code evolution.generations} generations are done, or
+     * until {@code control} stops it. Between generations it honours a pause. A stop abandons the generation in
+     * progress: the result is then the state after the last completed generation ({@code state} itself when
+     * none completed here, so null when the run stopped before completing generation 0), and the listener hears
+     * {@link EvolutionListener#stopped}.
+     */
+    public EvolutionState run(EvolutionState state, ExecutorService executor, EvolutionListener listener,
+                              RunControl control) throws InterruptedException {
+        EvolutionState s = state;
+        try {
+            if (s == null) {
+                s = start(executor, listener, control);
             }
-            s = next(s, executor, listener);
+            while (s.generation() + 1 < evo.generations()) {
+                if (Thread.interrupted()) { // consumed, as by every method that throws InterruptedException
+                    throw new InterruptedException();
+                }
+                if (control.awaitBetweenGenerations(s.generation(), listener)) {
+                    throw new PopulationEvaluator.Stopped();
+                }
+                s = next(s, executor, listener, control);
+            }
+        } catch (PopulationEvaluator.Stopped stop) {
+            listener.stopped(s == null ? -1 : s.generation());
         }
         return s;
     }
@@ -121,7 +156,7 @@ public final class GeneticAlgorithm {
         List<GenerationStats> h = new ArrayList<>(history);
         h.add(stats);
         EvolutionState s = new EvolutionState(gen, pop, rng.state(), best, bestGen, h, elapsed + seconds);
-        listener.generationCompleted(stats, s);
+        listener.generationCompleted(Generation.of(stats, pop), s);
         return s;
     }
 

@@ -11,16 +11,20 @@ import org.evojoint.genome.BitGenome;
 import org.evojoint.genome.Decoder;
 import org.evojoint.genome.Phenotype;
 import org.evojoint.network.BatchKernel;
+import org.evojoint.network.Network;
 import org.evojoint.network.Topology;
 import org.evojoint.random.Rng;
 import org.evojoint.training.Trainer;
+import org.evojoint.training.TrainingListener;
 import org.evojoint.training.TrainingResult;
 import org.evojoint.training.WeightInit;
 
 /**
  * Decodes, trains and scores the individuals of a generation, in parallel on an injected executor. Each
  * individual draws its initial weights from its own stream, {@code Rng.stream(seed, 1, generation, index)},
- * and trains on one thread, so results do not depend on the number of threads or on scheduling.
+ * and trains on one thread, so results do not depend on the number of threads or on scheduling. Every training
+ * reports its epochs to the listener and checks the {@link RunControl} for a stop once per epoch; a stopped
+ * generation is abandoned as a whole ({@link Stopped}).
  */
 final class PopulationEvaluator {
 
@@ -32,12 +36,21 @@ final class PopulationEvaluator {
         this.seed = seed;
     }
 
+    /** Thrown instead of returning a generation that a stop abandoned; the GA catches it. */
+    static final class Stopped extends RuntimeException {
+        private static final long serialVersionUID = 1L;
+
+        Stopped() {
+            super("the run was stopped", null, false, false);
+        }
+    }
+
     /** A genome to evaluate; an elite carries its evaluation, a Lamarckian child its parent's weights. */
     record Candidate(BitGenome genome, Evaluation known, Evaluation inheritFrom) {
     }
 
     List<Individual> evaluate(List<Candidate> candidates, int generation, ExecutorService executor,
-                              EvolutionListener listener) throws InterruptedException {
+                              EvolutionListener listener, RunControl control) throws InterruptedException {
         AtomicInteger done = new AtomicInteger();
         int total = candidates.size();
         // longest first (epochs x parameters), so that no thread is left with a long job at the end of a
@@ -58,8 +71,18 @@ final class PopulationEvaluator {
             Candidate c = candidates.get(i);
             int index = i;
             futures.set(i, executor.submit(() -> {
+                if (control.isStopRequested()) {
+                    throw new Stopped();
+                }
+                TrainingListener epochs = (epoch, sse) -> {
+                    listener.trainingEpoch(generation, index, epoch, sse);
+                    return !control.isStopRequested();
+                };
                 Individual ind = c.known() != null ? new Individual(c.genome(), c.known())
-                        : new Individual(c.genome(), evaluate(c, generation, index));
+                        : new Individual(c.genome(), evaluate(c, generation, index, epochs));
+                if (control.isStopRequested()) {
+                    throw new Stopped();
+                }
                 listener.individualEvaluated(generation, done.incrementAndGet(), total);
                 return ind;
             }));
@@ -84,6 +107,10 @@ final class PopulationEvaluator {
     }
 
     Evaluation evaluate(Candidate c, int generation, int index) {
+        return evaluate(c, generation, index, TrainingListener.NONE);
+    }
+
+    private Evaluation evaluate(Candidate c, int generation, int index, TrainingListener epochs) {
         Phenotype ph = Decoder.decode(problem.layout(), c.genome());
         Topology t = ph.topology();
         var tc = problem.trainingConfig();
@@ -93,7 +120,10 @@ final class PopulationEvaluator {
             inherit(init, t, c.inheritFrom());
         }
         Trainer trainer = tc.trainer();
-        TrainingResult r = trainer.train(t, init, problem.training(), ph.epochs(), ph.initialStep());
+        TrainingResult r = trainer.train(t, init, problem.training(), ph.epochs(), ph.initialStep(), epochs);
+        if (r.cancelled()) {
+            throw new Stopped();
+        }
         double[] params = r.params();
         double vsse = new BatchKernel(t).sse(params, problem.validation());
         if (!Double.isFinite(vsse) || !allFinite(params)) {
@@ -102,7 +132,7 @@ final class PopulationEvaluator {
         }
         double vmse = vsse / (problem.validation().size() * (double) t.outputCount());
         double fitness = problem.fitness().of(vsse, t.linkCount());
-        return new Evaluation(t, params, fitness, vsse, vmse, r.mse(), r.epochs(), ph.epochs(), ph.initialStep());
+        return new Evaluation(Network.of(t, params), fitness, vsse, vmse, r.mse(), r.epochs(), ph.epochs(), ph.initialStep());
     }
 
     private static boolean allFinite(double[] a) {
@@ -119,7 +149,8 @@ final class PopulationEvaluator {
      * ids) starts from the parent's trained value.
      */
     static void inherit(double[] params, Topology child, Evaluation parent) {
-        Topology pt = parent.topology();
+        Network pn = parent.network();
+        Topology pt = pn.topology();
         int maxId = 0;
         for (int j = 0; j < pt.nodeCount(); j++) {
             maxId = Math.max(maxId, pt.nodeId(j));
@@ -137,14 +168,14 @@ final class PopulationEvaluator {
             if (pf >= 0 && pto >= 0) {
                 int pl = pt.linkIndex(pf, pto);
                 if (pl >= 0) {
-                    params[l] = parent.params()[pl];
+                    params[l] = pn.weight(pl);
                 }
             }
         }
         for (int j = child.inputCount(); j < child.nodeCount(); j++) {
             int pj = parentIndex[child.nodeId(j)];
             if (pj >= pt.inputCount()) {
-                params[child.biasIndex(j)] = parent.params()[pt.biasIndex(pj)];
+                params[child.biasIndex(j)] = pn.bias(pj);
             }
         }
     }

@@ -17,27 +17,36 @@ import org.evojoint.genome.BitGenome;
 import org.evojoint.genome.Decoder;
 import org.evojoint.genome.GenomeLayout;
 import org.evojoint.io.InputFileException;
+import org.evojoint.network.Network;
 import org.evojoint.network.Topology;
 
 /**
  * The checkpoint file: an {@link EvolutionState} as JSON. Genomes are '0'/'1' strings; topologies are not stored
  * but decoded again from the genomes; doubles are written in full precision and random-generator words as
  * decimal strings, so a state reads back exactly.
+ *
+ * <p>Besides the state, a checkpoint records the digest of the configuration and of the dataset file it was
+ * computed with, and a {@code checksum}: the SHA-256 of its own content in canonical form (every key but
+ * {@code checksum}, object keys sorted, no whitespace, numbers as Jackson writes the values read). A checkpoint
+ * whose checksum does not match was altered or damaged, and is refused: resuming it would silently give another
+ * result.
  */
 public final class CheckpointJson {
 
     public static final String FORMAT = "evojoint-checkpoint";
-    public static final int VERSION = 1;
+    public static final int VERSION = 2;
+    static final String CHECKSUM = "checksum";
     private static final JsonNodeFactory F = JsonNodeFactory.instance;
 
     private CheckpointJson() {
     }
 
-    public static ObjectNode toJson(EvolutionState s, String configDigest) {
+    public static ObjectNode toJson(EvolutionState s, String configDigest, String datasetDigest) {
         ObjectNode o = F.objectNode();
         o.put("format", FORMAT);
         o.put("version", VERSION);
         o.put("configDigest", configDigest);
+        o.put("datasetDigest", datasetDigest);
         o.put("generation", s.generation());
         ArrayNode rng = o.putArray("rngState");
         for (long w : s.rngState()) {
@@ -50,7 +59,54 @@ public final class CheckpointJson {
         s.population().forEach(i -> pop.add(individual(i)));
         ArrayNode hist = o.putArray("history");
         s.history().forEach(h -> hist.add(stats(h)));
+        return withChecksum(o);
+    }
+
+    /** {@code o} with its {@code checksum} (re)computed. */
+    static ObjectNode withChecksum(ObjectNode o) {
+        o.remove(CHECKSUM);
+        o.put(CHECKSUM, checksum(o));
         return o;
+    }
+
+    /** The SHA-256 of {@code root}'s canonical form, its {@code checksum} member left out. */
+    static String checksum(JsonNode root) {
+        StringBuilder sb = new StringBuilder(1 << 16);
+        canonical(root, sb, true);
+        return Sha256.of(sb.toString());
+    }
+
+    private static void canonical(JsonNode n, StringBuilder sb, boolean top) {
+        if (n.isObject()) {
+            List<String> keys = new ArrayList<>();
+            n.fieldNames().forEachRemaining(keys::add);
+            java.util.Collections.sort(keys);
+            sb.append('{');
+            boolean first = true;
+            for (String k : keys) {
+                if (top && k.equals(CHECKSUM)) {
+                    continue;
+                }
+                if (!first) {
+                    sb.append(',');
+                }
+                first = false;
+                sb.append(F.textNode(k)).append(':');
+                canonical(n.get(k), sb, false);
+            }
+            sb.append('}');
+        } else if (n.isArray()) {
+            sb.append('[');
+            for (int i = 0; i < n.size(); i++) {
+                if (i > 0) {
+                    sb.append(',');
+                }
+                canonical(n.get(i), sb, false);
+            }
+            sb.append(']');
+        } else {
+            sb.append(n); // a value node's JSON text
+        }
     }
 
     private static ObjectNode individual(Individual ind) {
@@ -67,7 +123,7 @@ public final class CheckpointJson {
         o.put("hidden", e.hidden());
         o.put("links", e.links());
         ArrayNode p = o.putArray("params");
-        for (double v : e.params()) {
+        for (double v : e.network().parameters()) {
             p.add(v);
         }
         return o;
@@ -92,16 +148,38 @@ public final class CheckpointJson {
         return o;
     }
 
-    /** The digest a checkpoint was written for, without reading the rest. */
+    /** The digest of the configuration a checkpoint was written for, without reading the rest. */
     public static String digest(JsonNode root) {
         return root.path("configDigest").asText("");
     }
 
+    /** The digest of the dataset file a checkpoint was computed with. */
+    public static String datasetDigest(JsonNode root) {
+        return root.path("datasetDigest").asText("");
+    }
+
+    /**
+     * Refuses a checkpoint that is not of this format and version, or whose checksum does not match its content,
+     * with a one-line {@link InputFileException} naming {@code source}.
+     */
+    public static void verify(JsonNode root, Path source) {
+        if (!FORMAT.equals(root.path("format").asText())) {
+            throw new InputFileException(source, "unreadable checkpoint: not an evojoint checkpoint");
+        }
+        if (root.path("version").asInt(-1) != VERSION) {
+            throw new InputFileException(source, "unreadable checkpoint: version " + root.path("version")
+                    + " is not " + VERSION + " (checkpoints of older evojoint versions cannot be resumed)");
+        }
+        if (!root.path(CHECKSUM).isTextual() || !root.get(CHECKSUM).asText().equals(checksum(root))) {
+            throw new InputFileException(source, "the checksum does not match the content: the checkpoint was"
+                    + " altered or damaged, and resuming it would not continue the run it came from");
+        }
+    }
+
+    /** Reads a checkpoint after {@link #verify verifying} it. */
     public static EvolutionState fromJson(JsonNode root, GenomeLayout layout, Path source) {
+        verify(root, source);
         try {
-            if (!FORMAT.equals(root.path("format").asText()) || root.path("version").asInt(-1) != VERSION) {
-                throw new IllegalArgumentException("not an evojoint checkpoint of version " + VERSION);
-            }
             long[] rng = new long[4];
             JsonNode r = root.get("rngState");
             if (r == null || !r.isArray() || r.size() != 4) {
@@ -153,7 +231,7 @@ public final class CheckpointJson {
         for (int i = 0; i < params.length; i++) {
             params[i] = p.get(i).asDouble();
         }
-        Evaluation e = new Evaluation(t, params, n.get("fitness").asDouble(), n.get("validationSse").asDouble(),
+        Evaluation e = new Evaluation(Network.of(t, params), n.get("fitness").asDouble(), n.get("validationSse").asDouble(),
                 n.get("validationMse").asDouble(), n.get("trainingMse").asDouble(), n.get("epochs").asInt(),
                 n.get("epochBudget").asInt(), n.get("initialStep").asDouble());
         return new Individual(g, e);

@@ -1,97 +1,158 @@
 package org.evojoint.experiment;
 
-import java.nio.charset.StandardCharsets;
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.security.NoSuchAlgorithmException;
+import java.util.EnumMap;
 import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CancellationException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ThreadFactory;
+import java.util.stream.Stream;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.node.JsonNodeFactory;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
-import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.Split;
 import org.evojoint.evolution.Evaluation;
 import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.evolution.EvolutionProblem;
 import org.evojoint.evolution.EvolutionState;
 import org.evojoint.evolution.Fitness;
-import org.evojoint.evolution.GenerationStats;
+import org.evojoint.evolution.Generation;
 import org.evojoint.evolution.GeneticAlgorithm;
+import org.evojoint.evolution.Individual;
+import org.evojoint.evolution.RunControl;
 import org.evojoint.genome.GenomeLayout;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
 import org.evojoint.io.Json;
-import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Network;
 
 /**
- * An evolution run in a directory: the configuration, generated data, the GA, and the files it leaves.
+ * An evolution run in a directory: the configuration, its dataset, the GA, and the files it leaves.
  *
  * <ul>
  *   <li>{@code config.json}: the resolved configuration, written first;</li>
- *   <li>{@code checkpoint.json}: the {@link EvolutionState} after every generation (atomically);</li>
+ *   <li>{@code dataset.csv}: the generated dataset, so that resuming and viewing read it instead of generating
+ *       it again;</li>
+ *   <li>{@code checkpoint.json}: the {@link EvolutionState} after every generation (atomically, with a
+ *       checksum);</li>
  *   <li>{@code generations.csv}: the statistics of every generation so far (rewritten with the checkpoint);</li>
- *   <li>{@code best-net.json} and {@code summary.json}: when the run completes.</li>
+ *   <li>{@code best-net.json} and {@code summary.json}: when the run completes;</li>
+ *   <li>{@code run.lock}: the write lock ({@link RunLock}).</li>
  * </ul>
  * A run interrupted at any point resumes from its last checkpoint to the result an uninterrupted run gives.
+ *
+ * <p>An {@code EvolutionRun} holds its directory's write lock from {@link #create} or {@link #open} until
+ * {@link #close}: a second writer, in this process or another, is refused with a
+ * {@link RunDirectory.LockedException}. Opening for writing also removes the temporary files an atomic write of
+ * one of the run's files left behind when a process was killed ({@link #removedTemporaryFiles()}). To follow a
+ * run without writing, use {@link RunView}.
  */
-public final class EvolutionRun {
+public final class EvolutionRun implements AutoCloseable {
 
     public static final String CONFIG = "config.json";
+    public static final String DATASET = RunDataset.FILE;
     public static final String CHECKPOINT = "checkpoint.json";
     public static final String GENERATIONS = "generations.csv";
     public static final String BEST_NET = "best-net.json";
     public static final String SUMMARY = "summary.json";
-    static final List<String> FILES = List.of(CONFIG, CHECKPOINT, GENERATIONS, BEST_NET, SUMMARY);
+    public static final String LOCK = RunLock.FILE;
+    static final List<String> FILES = List.of(CONFIG, DATASET, CHECKPOINT, GENERATIONS, BEST_NET, SUMMARY);
+    private static final String ADVICE = "pass --force to start a new run there (or resume the run in it)";
 
     private final RunConfig config;
     private final Path dir;
     private final String digest;
-    private final Dataset data;
     private final GenomeLayout layout;
-    private final GeneticAlgorithm ga;
+    private final RunLock lock;
+    private final List<Path> removedTemporaryFiles;
+    private RunDataset.Loaded data; // guarded by this: set by create, or loaded on first need
+    private boolean closed;
 
-    private EvolutionRun(RunConfig config, Path dir) {
+    private EvolutionRun(RunConfig config, Path dir, RunLock lock, List<Path> removed) {
         this.config = config;
         this.dir = dir;
-        this.digest = digest(ConfigWriter.toJsonString(config));
-        this.data = DatasetGenerator.generate(config.joint(), config.dataset());
+        this.digest = Sha256.of(ConfigWriter.toJsonString(config));
         this.layout = new GenomeLayout(4, 4, config.evolution(), config.training());
-        EvolutionProblem problem = new EvolutionProblem(layout, data.train(), data.validation(), config.training(),
-                new Fitness(config.evolution().regularizationWeight()));
-        this.ga = new GeneticAlgorithm(problem, config.evolution());
+        this.lock = lock;
+        this.removedTemporaryFiles = List.copyOf(removed);
     }
 
     /**
      * Prepares a new run in {@code dir}: refuses a non-empty directory unless {@code force}, in which case the
-     * files of an earlier run are removed (other files are left alone), then writes {@code config.json}.
+     * files of an earlier run are removed (other files are left alone), then takes the lock and writes
+     * {@code config.json} and {@code dataset.csv}. A directory another run is writing to is refused, forced or
+     * not.
      */
     public static EvolutionRun create(RunConfig config, Path dir, boolean force) {
-        RunDirectory.prepare(dir, force, FILES, "pass --force to start a new run there (or resume the run in it)");
-        EvolutionRun run = new EvolutionRun(config, dir);
-        AtomicFiles.writeString(dir.resolve(CONFIG), ConfigWriter.toJsonString(config));
-        return run;
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new InputFileException(dir, "exists and is not a directory");
+        }
+        if (!force && !isEmpty(dir)) { // before the lock file would make it so
+            throw new RunDirectory.NotEmptyException(dir + " is not empty; " + ADVICE);
+        }
+        RunLock lock = RunLock.acquire(createDirectories(dir));
+        try {
+            RunDirectory.prepare(dir, force, FILES, ADVICE, List.of(LOCK));
+            EvolutionRun run = new EvolutionRun(config, dir, lock, RunDirectory.removeTemporaryFiles(dir, FILES));
+            AtomicFiles.writeString(dir.resolve(CONFIG), ConfigWriter.toJsonString(config));
+            RunDataset.Loaded d = RunDataset.generate(config);
+            RunDataset.write(d, dir.resolve(DATASET));
+            run.data = d;
+            return run;
+        } catch (RuntimeException e) {
+            lock.close();
+            throw e;
+        }
     }
 
-    /** Opens the run in {@code dir} for resuming. */
+    /** Opens the run in {@code dir} for resuming: takes its lock and reads its configuration. */
     public static EvolutionRun open(Path dir) {
         if (!Files.isDirectory(dir)) {
             throw new InputFileException(dir, "no such run directory");
         }
-        RunConfig config = ConfigReader.read(dir.resolve(CONFIG));
-        return new EvolutionRun(config, dir);
+        if (!Files.exists(dir.resolve(CONFIG))) {
+            throw new InputFileException(dir, "is not a run directory (it has no " + CONFIG + ")");
+        }
+        RunLock lock = RunLock.acquire(dir);
+        try {
+            List<Path> removed = RunDirectory.removeTemporaryFiles(dir, FILES);
+            return new EvolutionRun(ConfigReader.read(dir.resolve(CONFIG)), dir, lock, removed);
+        } catch (RuntimeException e) {
+            lock.close();
+            throw e;
+        }
+    }
+
+    private static boolean isEmpty(Path dir) {
+        if (!Files.isDirectory(dir)) {
+            return true;
+        }
+        try (Stream<Path> s = Files.list(dir)) {
+            return s.allMatch(p -> p.getFileName().toString().equals(LOCK));
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read " + dir + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static Path createDirectories(Path dir) {
+        try {
+            return Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot create " + dir + ": " + e.getMessage(), e);
+        }
     }
 
     public RunConfig config() {
@@ -102,8 +163,14 @@ public final class EvolutionRun {
         return dir;
     }
 
-    public Dataset data() {
-        return data;
+    /** The temporary files of interrupted writes that opening this run removed (usually none). */
+    public List<Path> removedTemporaryFiles() {
+        return removedTemporaryFiles;
+    }
+
+    /** The run's dataset: as generated by {@link #create}, or read from {@code dataset.csv} (see {@link #open}). */
+    public synchronized Dataset data() {
+        return data != null ? data.data() : loaded(checkpointRoot()).data();
     }
 
     public GenomeLayout layout() {
@@ -111,7 +178,7 @@ public final class EvolutionRun {
     }
 
     public double mutationRate() {
-        return ga.mutationRate();
+        return GeneticAlgorithm.mutationRate(config.evolution(), layout.length());
     }
 
     /** Whether the run already has its final results. */
@@ -119,26 +186,84 @@ public final class EvolutionRun {
         return Files.exists(dir.resolve(SUMMARY)) && Files.exists(dir.resolve(BEST_NET));
     }
 
-    /** The state saved in the checkpoint, or null if there is none yet. */
+    /**
+     * The state saved in the checkpoint, or null if there is none yet. Refuses (one-line
+     * {@link InputFileException} naming the file) a checkpoint written for another configuration, or one whose
+     * checksum does not match its content.
+     */
     public EvolutionState checkpoint() {
+        JsonNode root = checkpointRoot();
+        return root == null ? null : CheckpointJson.fromJson(root, layout, dir.resolve(CHECKPOINT));
+    }
+
+    private JsonNode checkpointRoot() {
+        return readCheckpoint(dir, digest);
+    }
+
+    static JsonNode readCheckpoint(Path dir, String configDigest) {
         Path cp = dir.resolve(CHECKPOINT);
         if (!Files.exists(cp)) {
             return null;
         }
         JsonNode root = Json.readTree(cp);
-        if (!digest.equals(CheckpointJson.digest(root))) {
+        if (!configDigest.equals(CheckpointJson.digest(root))) {
             throw new InputFileException(cp, "was written for a different configuration than " + dir.resolve(CONFIG)
                     + "; was config.json edited?");
         }
-        return CheckpointJson.fromJson(root, layout, cp);
+        CheckpointJson.verify(root, cp);
+        return root;
+    }
+
+    /**
+     * The dataset, loaded once: without a checkpoint nothing was computed from it yet, so it is generated again
+     * (and {@code dataset.csv} rewritten); with one, it is read from {@code dataset.csv} and must be the dataset
+     * the checkpoint records.
+     */
+    private synchronized RunDataset.Loaded loaded(JsonNode checkpoint) {
+        if (data == null) {
+            if (checkpoint == null) {
+                data = RunDataset.generate(config);
+                RunDataset.write(data, dir.resolve(DATASET));
+            } else {
+                data = RunDataset.load(dir, config, CheckpointJson.datasetDigest(checkpoint), true);
+            }
+        }
+        return data;
+    }
+
+    /** {@link #run(int, EvolutionListener, RunControl)} without outside control. */
+    public EvolutionResult run(int threads, EvolutionListener listener) throws InterruptedException {
+        return run(threads, listener, new RunControl());
     }
 
     /**
      * Runs (or continues from the checkpoint) to the configured number of generations with {@code threads}
      * worker threads, checkpointing after every generation, then writes the best net and the summary.
+     *
+     * <p>{@code control} can pause the run between generations and stop it. A stopped run abandons the
+     * generation in progress and returns at once with the result of the generations completed so far:
+     * {@link EvolutionResult#completed()} is false, {@code generations} counts the completed generations, and
+     * the best network and its metrics are those of the best individual of those generations. It writes neither
+     * {@code best-net.json} nor {@code summary.json}; its checkpoint is that of its last completed generation, so
+     * {@link #open} (or {@code evojoint resume}) continues it to the uninterrupted result. A run stopped before
+     * completing its first generation has no result: it throws {@link CancellationException}.
+     *
+     * @throws InterruptedException when the calling thread is interrupted (as by Ctrl-C); the run can be resumed
+     *                              from its last checkpoint
      */
-    public ObjectNode run(int threads, EvolutionListener listener) throws InterruptedException {
-        EvolutionState start = checkpoint();
+    public EvolutionResult run(int threads, EvolutionListener listener, RunControl control)
+            throws InterruptedException {
+        synchronized (this) {
+            if (closed) {
+                throw new IllegalStateException("the run in " + dir + " is closed");
+            }
+        }
+        JsonNode root = checkpointRoot();
+        EvolutionState start = root == null ? null : CheckpointJson.fromJson(root, layout, dir.resolve(CHECKPOINT));
+        RunDataset.Loaded d = loaded(root);
+        EvolutionProblem problem = new EvolutionProblem(layout, d.data().train(), d.data().validation(),
+                config.training(), new Fitness(config.evolution().regularizationWeight()));
+        GeneticAlgorithm ga = new GeneticAlgorithm(problem, config.evolution());
         ExecutorService pool = Executors.newFixedThreadPool(threads, daemonThreads());
         EvolutionListener saver = new EvolutionListener() {
             @Override
@@ -147,15 +272,36 @@ public final class EvolutionRun {
             }
 
             @Override
+            public void trainingEpoch(int generation, int index, int epoch, double sse) {
+                listener.trainingEpoch(generation, index, epoch, sse);
+            }
+
+            @Override
             public void individualEvaluated(int generation, int done, int total) {
                 listener.individualEvaluated(generation, done, total);
             }
 
             @Override
-            public void generationCompleted(GenerationStats stats, EvolutionState state) {
-                AtomicFiles.writeString(dir.resolve(CHECKPOINT), Json.write(CheckpointJson.toJson(state, digest)));
+            public void generationCompleted(Generation generation, EvolutionState state) {
+                AtomicFiles.writeString(dir.resolve(CHECKPOINT),
+                        Json.write(CheckpointJson.toJson(state, digest, d.digest())));
                 GenerationsCsv.write(dir.resolve(GENERATIONS), state.history());
-                listener.generationCompleted(stats, state);
+                listener.generationCompleted(generation, state);
+            }
+
+            @Override
+            public void paused(int generation) {
+                listener.paused(generation);
+            }
+
+            @Override
+            public void resumed(int generation) {
+                listener.resumed(generation);
+            }
+
+            @Override
+            public void stopped(int lastCompleted) {
+                listener.stopped(lastCompleted);
             }
         };
         EvolutionState end;
@@ -163,54 +309,42 @@ public final class EvolutionRun {
             if (start != null) {
                 GenerationsCsv.write(dir.resolve(GENERATIONS), start.history());
             }
-            end = ga.run(start, pool, saver);
+            end = ga.run(start, pool, saver, control);
         } finally {
             pool.shutdownNow();
         }
-        return finish(end, threads);
-    }
-
-    private ObjectNode finish(EvolutionState end, int threads) {
-        Evaluation best = end.best().evaluation();
-        Network net = Network.of(best.topology(), best.params()).foldGains();
-        ObjectNode summary = JsonNodeFactory.instance.objectNode();
-        summary.put("name", config.name());
-        summary.put("generations", end.generation() + 1);
-        summary.put("population", config.evolution().population());
-        summary.put("evolutionSeed", config.evolution().seed());
-        summary.put("datasetSeed", config.dataset().seed());
-        summary.put("bestGeneration", end.bestGeneration());
-        summary.put("fitness", best.fitness());
-        ObjectNode network = summary.putObject("network");
-        network.put("hidden", best.hidden());
-        network.put("links", best.links());
-        network.put("epochs", best.epochs());
-        network.put("epochBudget", best.epochBudget());
-        network.put("initialStep", best.initialStep());
-        ObjectNode metrics = summary.putObject("metrics");
-        metrics.set("train", RunSummary.metrics(evaluate(net, data.train())));
-        metrics.set("validation", RunSummary.metrics(evaluate(net, data.validation())));
-        if (!data.test().isEmpty()) {
-            metrics.set("test", RunSummary.metrics(evaluate(net, data.test())));
+        if (end == null) {
+            throw new CancellationException("the run in " + dir + " was stopped before its first generation completed");
         }
-        summary.put("wallSeconds", end.elapsedSeconds());
-        summary.put("threads", threads);
-        summary.put("mutationRate", ga.mutationRate());
-        summary.put("genomeBits", layout.length());
-        ObjectNode provenance = JsonNodeFactory.instance.objectNode();
-        provenance.put("createdBy", "evojoint evolve");
-        provenance.set("config", ConfigWriter.toJson(config));
-        provenance.put("evolutionSeed", config.evolution().seed());
-        provenance.put("generation", end.bestGeneration());
-        provenance.put("fitness", best.fitness());
-        provenance.set("metrics", metrics.deepCopy());
-        new NetFile(net, config.dataset().target(), config.limbAxis(), config.constraint(), provenance)
-                .write(dir.resolve(BEST_NET));
-        AtomicFiles.writeString(dir.resolve(SUMMARY), Json.write(summary));
-        return summary;
+        boolean completed = end.generation() + 1 >= config.evolution().generations();
+        EvolutionResult result = result(config, d.data(), end, threads, mutationRate(), layout.length(), completed);
+        if (completed) {
+            new NetFile(result.network(), config.dataset().target(), config.limbAxis(), config.constraint(),
+                    ResultJson.provenance(config, result)).write(dir.resolve(BEST_NET));
+            AtomicFiles.writeString(dir.resolve(SUMMARY), Json.write(ResultJson.summary(result)));
+        }
+        return result;
     }
 
-    private ErrorReport evaluate(Network net, PatternSet set) {
+    /** The result of the run that reached {@code end}: its best individual, measured on every split. */
+    static EvolutionResult result(RunConfig config, Dataset data, EvolutionState end, int threads,
+                                  double mutationRate, int genomeBits, boolean completed) {
+        Individual bestIndividual = end.best();
+        Evaluation best = bestIndividual.evaluation();
+        Network net = best.network().foldGains();
+        Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
+        metrics.put(Split.TRAIN, evaluate(config, net, data.train()));
+        metrics.put(Split.VALIDATION, evaluate(config, net, data.validation()));
+        if (!data.test().isEmpty()) {
+            metrics.put(Split.TEST, evaluate(config, net, data.test()));
+        }
+        return new EvolutionResult(config.name(), completed, end.generation() + 1, config.evolution().population(),
+                config.evolution().seed(), config.dataset().seed(), end.bestGeneration(), best.fitness(),
+                bestIndividual.genome(), net, best.hidden(), best.links(), best.epochs(), best.epochBudget(),
+                best.initialStep(), metrics, end.elapsedSeconds(), threads, mutationRate, genomeBits);
+    }
+
+    private static ErrorReport evaluate(RunConfig config, Network net, PatternSet set) {
         double[][] out = net.forward(set.inputs(), set.size());
         return Metrics.evaluate(set, out, config.dataset().target(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
     }
@@ -223,16 +357,12 @@ public final class EvolutionRun {
         };
     }
 
-    static String digest(String text) {
-        try {
-            byte[] h = MessageDigest.getInstance("SHA-256").digest(text.getBytes(StandardCharsets.UTF_8));
-            StringBuilder sb = new StringBuilder();
-            for (byte b : h) {
-                sb.append(String.format("%02x", b));
-            }
-            return sb.toString();
-        } catch (NoSuchAlgorithmException e) {
-            throw new IllegalStateException(e);
+    /** Releases the directory's lock; the run can no longer be run. Idempotent. */
+    @Override
+    public synchronized void close() {
+        if (!closed) {
+            closed = true;
+            lock.close();
         }
     }
 }

@@ -1,18 +1,19 @@
 package org.evojoint.experiment;
 
 import java.nio.file.Path;
+import java.util.EnumMap;
 import java.util.List;
-
-import com.fasterxml.jackson.databind.node.JsonNodeFactory;
-import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.util.Map;
 
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.netfile.NetFile;
+import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.network.Network;
 import org.evojoint.network.Topology;
@@ -41,9 +42,10 @@ public final class TrainingRun {
     /**
      * Trains {@code init} (its topology and weights), or the default topology with weights drawn from
      * {@code seed} when {@code init} is null, on the train split of {@code data}; reports metrics on every
-     * non-empty split.
+     * non-empty split, and writes the run's files.
      */
-    public static ObjectNode run(RunConfig config, Dataset data, Network init, long seed, Path dir, boolean force) {
+    public static TrainingSummary run(RunConfig config, Dataset data, Network init, long seed, Path dir,
+                                      boolean force) {
         RunDirectory.prepare(dir, force, List.of(NET, CURVE, EvolutionRun.CONFIG), "pass --force to write into it");
         TrainingConfig tc = config.training();
         Topology t = init != null ? init.topology() : defaultTopology(config);
@@ -53,34 +55,23 @@ public final class TrainingRun {
         TrainingResult r = tc.trainer().train(t, w0, data.train(), tc.maxEpochs(), tc.rprop().initialStep());
         double seconds = (System.nanoTime() - t0) / 1e9;
         Network net = Network.of(t, r.params());
-        ObjectNode summary = JsonNodeFactory.instance.objectNode();
-        summary.put("epochs", r.epochs());
-        summary.put("stopped", r.stopped());
-        summary.put("trainingMse", r.mse());
-        summary.put("hidden", t.hiddenCount());
-        summary.put("links", t.linkCount());
-        summary.put("seconds", seconds);
-        ObjectNode metrics = summary.putObject("metrics");
+        Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
         for (Split s : Split.values()) {
-            if (!data.split(s).isEmpty()) {
-                var set = data.split(s);
-                metrics.set(s.label(), RunSummary.metrics(Metrics.evaluate(set, net.forward(set.inputs(), set.size()),
-                        config.dataset().target(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG)));
+            PatternSet set = data.split(s);
+            if (!set.isEmpty()) {
+                metrics.put(s, Metrics.evaluate(set, net.forward(set.inputs(), set.size()), config.dataset().target(),
+                        config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG));
             }
         }
-        ObjectNode provenance = JsonNodeFactory.instance.objectNode();
-        provenance.put("createdBy", "evojoint train");
-        provenance.set("config", ConfigWriter.toJson(config));
-        provenance.put("seed", seed);
-        provenance.put("epochs", r.epochs());
-        provenance.set("metrics", metrics.deepCopy());
+        TrainingSummary summary = new TrainingSummary(net, r.epochs(), r.stopped(), r.mse(), t.hiddenCount(),
+                t.linkCount(), seconds, metrics, r.trajectory());
         AtomicFiles.writeString(dir.resolve(EvolutionRun.CONFIG), ConfigWriter.toJsonString(config));
-        new NetFile(net, config.dataset().target(), config.limbAxis(), config.constraint(), provenance)
-                .write(dir.resolve(NET));
+        new NetFile(net, config.dataset().target(), config.limbAxis(), config.constraint(),
+                ResultJson.provenance(config, seed, summary)).write(dir.resolve(NET));
         double denom = (double) data.train().size() * t.outputCount();
+        double[] traj = r.trajectory();
         AtomicFiles.writeText(dir.resolve(CURVE), w -> {
             w.write("epoch,sse,mse\n");
-            double[] traj = r.trajectory();
             for (int e = 0; e < traj.length; e++) {
                 w.write(e + "," + traj[e] + "," + traj[e] / denom + "\n");
             }

@@ -36,6 +36,16 @@ public final class Trainer {
      * {@code initialStep}.
      */
     public TrainingResult train(Topology t, double[] initial, PatternSet data, int maxEpochs, double initialStep) {
+        return train(t, initial, data, maxEpochs, initialStep, TrainingListener.NONE);
+    }
+
+    /**
+     * Trains like {@link #train(Topology, double[], PatternSet, int, double)}, telling {@code listener} every
+     * epoch's SSE; when it cancels, training ends with the parameters of that epoch (not updated) and the result
+     * says {@code cancelled}.
+     */
+    public TrainingResult train(Topology t, double[] initial, PatternSet data, int maxEpochs, double initialStep,
+                                TrainingListener listener) {
         if (data.isEmpty()) {
             throw new IllegalArgumentException("there are no training patterns");
         }
@@ -46,13 +56,17 @@ public final class Trainer {
         double denom = (double) data.size() * t.outputCount();
         double[] traj = new double[maxEpochs + 1];
         int epoch = 0;
-        boolean stopped = false;
+        boolean stopped = false, cancelled = false;
         double sse;
         while (true) {
             boolean last = epoch == maxEpochs;
             // the last pass needs no gradient; both passes accumulate the SSE identically
             sse = last ? kernel.sse(w, data) : kernel.gradient(w, data, grad);
             traj[epoch] = sse;
+            if (!listener.epoch(epoch, sse)) {
+                cancelled = true;
+                break;
+            }
             if (stopMeasure.of(sse, data.size(), t.outputCount()) <= stopError) {
                 stopped = true;
                 break;
@@ -63,6 +77,7 @@ public final class Trainer {
             update.update(w, grad, sse);
             epoch++;
         }
-        return new TrainingResult(w, epoch, sse, sse / denom, stopped, Arrays.copyOf(traj, epoch + 1));
+        return new TrainingResult(w, epoch, sse, sse / denom, stopped, cancelled,
+                Arrays.copyOf(traj, epoch + 1));
     }
 }

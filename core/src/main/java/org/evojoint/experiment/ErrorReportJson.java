@@ -5,13 +5,17 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.metrics.ErrorReport;
 
-/** JSON renderings of metrics shared by run summaries, net provenance and the CLI. */
-public final class RunSummary {
+/**
+ * The JSON rendering of an {@link ErrorReport}, as summaries, net provenance and the CLI's {@code --json} outputs
+ * print it: {@code patterns, sse, mse, meanPythagorean, maxPythagorean, meanAngularDeg, maxAngularDeg,
+ * thresholdDeg} and a {@code confusion} object.
+ */
+public final class ErrorReportJson {
 
-    private RunSummary() {
+    private ErrorReportJson() {
     }
 
-    public static ObjectNode metrics(ErrorReport r) {
+    public static ObjectNode of(ErrorReport r) {
         ObjectNode o = JsonNodeFactory.instance.objectNode();
         o.put("patterns", r.patterns());
         o.put("sse", r.sse());
