@@ -32,6 +32,11 @@ public final class TinyRuns {
      * {@code "\"elitism\": 1"}).
      */
     public static RunConfig config(long seed, String extraEvolution) {
+        return config(seed, extraEvolution, "");
+    }
+
+    /** {@link #config(long, String)} with {@code extraTraining} merged into the training section likewise. */
+    public static RunConfig config(long seed, String extraEvolution, String extraTraining) {
         try {
             ObjectNode root = (ObjectNode) Json.parse("{\"name\": \"tiny\","
                     + " \"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
@@ -39,6 +44,7 @@ public final class TinyRuns {
                     + " \"evolution\": {\"maxHidden\": 4, \"population\": 6, \"generations\": 4, \"seed\": " + seed
                     + "}, \"training\": {\"maxEpochs\": 20}}");
             ((ObjectNode) root.get("evolution")).setAll((ObjectNode) Json.parse("{" + extraEvolution + "}"));
+            ((ObjectNode) root.get("training")).setAll((ObjectNode) Json.parse("{" + extraTraining + "}"));
             return ConfigReader.fromJson(root);
         } catch (JsonProcessingException e) {
             throw new IllegalArgumentException(e);
