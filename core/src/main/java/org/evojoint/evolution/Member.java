@@ -6,7 +6,8 @@ import org.evojoint.network.Network;
 /**
  * One evaluated member of a generation, as a viewer sees it. Immutable: the genome and the network are.
  *
- * @param index         its position in the population (0-based)
+ * @param index         its position in its generation's population (0-based); -1 for a run's best individual
+ *                      that is no longer in the population it is reported with
  * @param genome        its genome
  * @param network       the decoded network with its trained parameters (gains not folded)
  * @param fitness       its fitness
@@ -24,8 +25,8 @@ public record Member(int index, BitGenome genome, Network network, double fitnes
                      double initialStep) {
 
     public Member {
-        if (index < 0 || genome == null || network == null) {
-            throw new IllegalArgumentException("a member needs an index >= 0, a genome and a network");
+        if (index < -1 || genome == null || network == null) {
+            throw new IllegalArgumentException("a member needs an index >= -1, a genome and a network");
         }
     }
 

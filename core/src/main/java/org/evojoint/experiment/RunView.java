@@ -86,13 +86,15 @@ public final class RunView {
         return state == null ? Optional.empty() : Optional.of(state.lastGeneration());
     }
 
-    /** The fittest individual of the run so far, if any generation completed; its index is in its generation. */
+    /**
+     * The fittest individual of the run so far, if any generation completed. Its index is its position in the last
+     * generation when it is there (the last generation found it, or elitism kept it), otherwise -1.
+     */
     public Optional<Member> best() {
         if (state == null) {
             return Optional.empty();
         }
-        int index = Math.max(0, state.population().indexOf(state.best()));
-        return Optional.of(Member.of(index, state.best()));
+        return Optional.of(Member.of(state.population().indexOf(state.best()), state.best()));
     }
 
     /** The generation {@link #best()} was evaluated in (-1 before the first checkpoint). */
