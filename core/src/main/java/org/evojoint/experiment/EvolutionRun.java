@@ -26,7 +26,6 @@ import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.evolution.EvolutionProblem;
 import org.evojoint.evolution.EvolutionState;
 import org.evojoint.evolution.Fitness;
-import org.evojoint.evolution.Generation;
 import org.evojoint.evolution.GeneticAlgorithm;
 import org.evojoint.evolution.Individual;
 import org.evojoint.evolution.RunControl;
@@ -107,8 +106,8 @@ public final class EvolutionRun implements AutoCloseable {
         try {
             RunDirectory.prepare(dir, force, FILES, ADVICE, List.of(LOCK));
             EvolutionRun run = new EvolutionRun(config, dir, lock, RunDirectory.removeTemporaryFiles(dir, FILES));
+            RunDataset.Loaded d = RunDataset.generate(config); // first: a configuration it refuses writes nothing
             AtomicFiles.writeString(dir.resolve(CONFIG), ConfigWriter.toJsonString(config));
-            RunDataset.Loaded d = RunDataset.generate(config);
             RunDataset.write(d, dir.resolve(DATASET));
             run.data = d;
             return run;
@@ -265,45 +264,7 @@ public final class EvolutionRun implements AutoCloseable {
                 config.training(), new Fitness(config.evolution().regularizationWeight()));
         GeneticAlgorithm ga = new GeneticAlgorithm(problem, config.evolution());
         ExecutorService pool = Executors.newFixedThreadPool(threads, daemonThreads());
-        EvolutionListener saver = new EvolutionListener() {
-            @Override
-            public void generationStarted(int generation, int generations) {
-                listener.generationStarted(generation, generations);
-            }
-
-            @Override
-            public void trainingEpoch(int generation, int index, int epoch, double sse) {
-                listener.trainingEpoch(generation, index, epoch, sse);
-            }
-
-            @Override
-            public void individualEvaluated(int generation, int done, int total) {
-                listener.individualEvaluated(generation, done, total);
-            }
-
-            @Override
-            public void generationCompleted(Generation generation, EvolutionState state) {
-                AtomicFiles.writeString(dir.resolve(CHECKPOINT),
-                        Json.write(CheckpointJson.toJson(state, digest, d.digest())));
-                GenerationsCsv.write(dir.resolve(GENERATIONS), state.history());
-                listener.generationCompleted(generation, state);
-            }
-
-            @Override
-            public void paused(int generation) {
-                listener.paused(generation);
-            }
-
-            @Override
-            public void resumed(int generation) {
-                listener.resumed(generation);
-            }
-
-            @Override
-            public void stopped(int lastCompleted) {
-                listener.stopped(lastCompleted);
-            }
-        };
+        EvolutionListener saver = new Checkpointing(dir, digest, d.digest(), listener);
         EvolutionState end;
         try {
             if (start != null) {

@@ -18,7 +18,6 @@ import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.Split;
-import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
 
 /**
