@@ -85,4 +85,24 @@ class RunValuesImmutableTest {
         assertThat(s.metrics()).containsOnlyKeys(Split.TRAIN, Split.VALIDATION, Split.TEST);
         assertThatThrownBy(() -> s.metrics().clear()).isInstanceOf(UnsupportedOperationException.class);
     }
+
+    @Test
+    void aTrainingRunReportsItsEpochsAndACancelledOneWritesNothing(@TempDir Path tmp) {
+        var data = org.evojoint.dataset.DatasetGenerator.generate(CONFIG.joint(), CONFIG.dataset());
+        List<Double> sses = new ArrayList<>();
+
+        TrainingSummary s = TrainingRun.run(CONFIG, data, null, 3, tmp.resolve("train"), false, (e, sse) -> {
+            sses.add(sse);
+            return true;
+        });
+
+        assertThat(sses).hasSize(s.trajectory().length);
+        for (int e = 0; e < sses.size(); e++) {
+            assertThat(sses.get(e)).isEqualTo(s.trajectory()[e]);
+        }
+        Path dir = tmp.resolve("cancelled");
+        assertThatThrownBy(() -> TrainingRun.run(CONFIG, data, null, 3, dir, false, (e, sse) -> e < 2))
+                .isInstanceOf(java.util.concurrent.CancellationException.class).hasMessageContaining("2 epochs");
+        assertThat(dir.resolve(TrainingRun.NET)).doesNotExist();
+    }
 }

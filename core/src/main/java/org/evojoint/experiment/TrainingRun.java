@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.CancellationException;
 
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
@@ -18,6 +19,7 @@ import org.evojoint.metrics.Metrics;
 import org.evojoint.network.Network;
 import org.evojoint.network.Topology;
 import org.evojoint.random.Rng;
+import org.evojoint.training.TrainingListener;
 import org.evojoint.training.TrainingResult;
 import org.evojoint.training.WeightInit;
 
@@ -46,13 +48,27 @@ public final class TrainingRun {
      */
     public static TrainingSummary run(RunConfig config, Dataset data, Network init, long seed, Path dir,
                                       boolean force) {
+        return run(config, data, init, seed, dir, force, TrainingListener.NONE);
+    }
+
+    /**
+     * Like {@link #run(RunConfig, Dataset, Network, long, Path, boolean)}, telling {@code listener} every epoch's
+     * training SSE (for a live training curve). When the listener cancels, the run writes nothing and throws
+     * {@link CancellationException}.
+     */
+    public static TrainingSummary run(RunConfig config, Dataset data, Network init, long seed, Path dir,
+                                      boolean force, TrainingListener listener) {
         RunDirectory.prepare(dir, force, List.of(NET, CURVE, EvolutionRun.CONFIG), "pass --force to write into it");
         TrainingConfig tc = config.training();
         Topology t = init != null ? init.topology() : defaultTopology(config);
         double[] w0 = init != null ? init.parameters()
                 : WeightInit.initialize(t, tc.weightInit(), tc.initRange(), Rng.stream(seed, 2));
         long t0 = System.nanoTime();
-        TrainingResult r = tc.trainer().train(t, w0, data.train(), tc.maxEpochs(), tc.rprop().initialStep());
+        TrainingResult r = tc.trainer().train(t, w0, data.train(), tc.maxEpochs(), tc.rprop().initialStep(),
+                listener);
+        if (r.cancelled()) {
+            throw new CancellationException("the training was cancelled after " + r.epochs() + " epochs");
+        }
         double seconds = (System.nanoTime() - t0) / 1e9;
         Network net = Network.of(t, r.params());
         Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
