@@ -122,7 +122,8 @@ class CliEvolveTest {
 
     @Test
     void trainReportsFromTheTypedSummary(@TempDir Path tmp) throws Exception {
-        Path config = CliRun.write(tmp, "tiny.json", TINY.replace("\"maxEpochs\": 20", "\"maxEpochs\": 20, \"hidden\": 3"));
+        Path config = CliRun.write(tmp, "tiny.json",
+                TINY.replace("\"maxEpochs\": 20", "\"maxEpochs\": 20, \"hidden\": 3"));
 
         CliRun r = CliRun.of("train", config, "--out", tmp.resolve("t"));
 

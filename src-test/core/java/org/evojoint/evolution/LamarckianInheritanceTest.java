@@ -62,8 +62,8 @@ class LamarckianInheritanceTest {
         Evaluation fresh = ev.evaluate(new PopulationEvaluator.Candidate(g, null, null), 1, 0);
 
         // the Lamarckian child is exactly "train the parent's trained weights again"
-        TrainingResult again = c.training().trainer().train(parent.topology(), parent.network().parameters(), problem.training(),
-                parent.epochBudget(), parent.initialStep());
+        TrainingResult again = c.training().trainer().train(parent.topology(), parent.network().parameters(),
+                problem.training(), parent.epochBudget(), parent.initialStep());
         assertThat(lamarck.network().parameters()).isEqualTo(again.params());
         assertThat(lamarck.validationSse()).isEqualTo(new BatchKernel(parent.topology())
                 .sse(again.params(), problem.validation()));

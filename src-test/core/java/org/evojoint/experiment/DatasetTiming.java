@@ -45,7 +45,8 @@ public final class DatasetTiming {
             }
             Arrays.sort(generate);
             Arrays.sort(read);
-            System.out.printf(Locale.ROOT, "%s: %d patterns, %d bytes; generate %.1f ms, read %.1f ms (medians of %d)%n",
+            System.out.printf(Locale.ROOT,
+                    "%s: %d patterns, %d bytes; generate %.1f ms, read %.1f ms (medians of %d)%n",
                     args[0], d.totalSize(), Files.size(csv), generate[n / 2], read[n / 2], n);
         } finally {
             Files.delete(csv);

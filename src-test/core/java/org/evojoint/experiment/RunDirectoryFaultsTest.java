@@ -210,6 +210,7 @@ class RunDirectoryFaultsTest {
         assertThat(after.config()).isEqualTo(CONFIG);
         EvolutionResult fromView = after.result().orElseThrow();
         assertThat(fromView).isEqualTo(result);
-        assertThat(Json.write(ResultJson.summary(fromView))).isEqualTo(Files.readString(dir.resolve(EvolutionRun.SUMMARY)));
+        assertThat(Json.write(ResultJson.summary(fromView)))
+                .isEqualTo(Files.readString(dir.resolve(EvolutionRun.SUMMARY)));
     }
 }

@@ -69,7 +69,8 @@ class RunValuesImmutableTest {
         assertThat(states.get(1).rngState()[0]).isEqualTo(word);
         assertThatThrownBy(() -> last.members().clear()).isInstanceOf(UnsupportedOperationException.class);
         assertThatThrownBy(() -> states.get(1).population().clear()).isInstanceOf(UnsupportedOperationException.class);
-        assertThatThrownBy(() -> result.metrics().remove(Split.TRAIN)).isInstanceOf(UnsupportedOperationException.class);
+        assertThatThrownBy(() -> result.metrics().remove(Split.TRAIN))
+                .isInstanceOf(UnsupportedOperationException.class);
     }
 
     @Test

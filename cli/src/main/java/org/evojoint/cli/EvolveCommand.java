@@ -38,7 +38,8 @@ final class EvolveCommand implements Callable<Integer> {
     Integer generations;
 
     @Option(names = {"-f", "--force"},
-            description = "Start a new run even if DIR is not empty (its run files are replaced; refused while another run writes there).")
+            description = "Start a new run even if DIR is not empty (its run files are replaced; refused while"
+                    + " another run writes there).")
     boolean force;
 
     @Option(names = "--json", description = "Print the summary as JSON.")

@@ -132,7 +132,8 @@ final class PopulationEvaluator {
         }
         double vmse = vsse / (problem.validation().size() * (double) t.outputCount());
         double fitness = problem.fitness().of(vsse, t.linkCount());
-        return new Evaluation(Network.of(t, params), fitness, vsse, vmse, r.mse(), r.epochs(), ph.epochs(), ph.initialStep());
+        return new Evaluation(Network.of(t, params), fitness, vsse, vmse, r.mse(), r.epochs(), ph.epochs(),
+                ph.initialStep());
     }
 
     private static boolean allFinite(double[] a) {
