@@ -159,6 +159,47 @@ class RunControlTest {
     }
 
     @Test
+    void aStopWhilePausedEndsTheRunWithoutResuming(@TempDir Path tmp) throws Exception {
+        RunControl control = new RunControl();
+        List<String> events = new CopyOnWriteArrayList<>();
+        EvolutionListener l = new EvolutionListener() {
+            @Override
+            public void generationCompleted(Generation g, EvolutionState state) {
+                events.add("completed " + g.number());
+                if (g.number() == 1) {
+                    control.pause();
+                }
+            }
+
+            @Override
+            public void paused(int generation) {
+                events.add("paused " + generation);
+                control.stop(); // from the listener: a GUI's stop button pressed during the pause
+            }
+
+            @Override
+            public void resumed(int generation) {
+                events.add("resumed " + generation);
+            }
+
+            @Override
+            public void stopped(int lastCompleted) {
+                events.add("stopped " + lastCompleted);
+            }
+        };
+        try (EvolutionRun run = EvolutionRun.create(CONFIG, tmp.resolve("run"), false)) {
+            EvolutionResult r = run.run(1, l, control);
+
+            assertThat(events).containsExactly("completed 0", "completed 1", "paused 1", "stopped 1");
+            assertThat(r.completed()).isFalse();
+            assertThat(r.generations()).isEqualTo(2);
+            assertThat(run.checkpoint().generation()).isEqualTo(1);
+            assertThat(control.isStopRequested()).isTrue();
+            assertThat(control.isPauseRequested()).isFalse();
+        }
+    }
+
+    @Test
     void aRunStoppedBeforeItsFirstGenerationHasNoResult(@TempDir Path tmp) throws Exception {
         RunControl control = new RunControl();
         control.stop();
