@@ -5,6 +5,7 @@ import java.util.concurrent.Callable;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
+import org.evojoint.experiment.EvolutionRun;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -15,9 +16,10 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code evojoint evolve CONFIG.json --out DIR}: a whole evolution, checkpointed after every generation. */
 @Command(name = "evolve", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Evolve network topologies for a configuration (a genetic algorithm over Miller-matrix",
-            "genomes, each network trained with RPROP) and write the run to DIR: config.json, generations.csv,",
-            "checkpoint.json after every generation, best-net.json and summary.json at the end."})
+        description = "Evolve network topologies for a configuration (a genetic algorithm over Miller-matrix genomes,"
+                + " each network trained with RPROP) and write the run to DIR: config.json and dataset.csv first,"
+                + " checkpoint.json and generations.csv after every generation, best-net.json and summary.json at"
+                + " the end. DIR is locked while the run writes to it.")
 final class EvolveCommand implements Callable<Integer> {
 
     @Spec
@@ -35,7 +37,9 @@ final class EvolveCommand implements Callable<Integer> {
     @Option(names = "--generations", paramLabel = "G", description = "Override evolution.generations.")
     Integer generations;
 
-    @Option(names = {"-f", "--force"}, description = "Start a new run even if DIR is not empty (its run files are replaced).")
+    @Option(names = {"-f", "--force"},
+            description = "Start a new run even if DIR is not empty (its run files are replaced; refused while"
+                    + " another run writes there).")
     boolean force;
 
     @Option(names = "--json", description = "Print the summary as JSON.")
@@ -57,6 +61,8 @@ final class EvolveCommand implements Callable<Integer> {
             rc = rc.withEvolution(rc.evolution().withGenerations(generations));
         }
         options.threads();
-        return EvolutionCommands.execute(spec, EvolutionCommands.create(rc, out, force), options, json);
+        try (EvolutionRun run = EvolutionCommands.create(spec, rc, out, force)) {
+            return EvolutionCommands.execute(spec, run, options, json);
+        }
     }
 }
