@@ -8,6 +8,9 @@ import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
 
+import org.evojoint.correction.BatchCorrection;
+import org.evojoint.correction.CorrectionComparison;
+import org.evojoint.correction.NetworkCorrector;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
@@ -68,7 +71,7 @@ class CliCorrectBatchTest {
             String line = lines.get(1 + p);
             assertThat(line).startsWith(inputRows.get(1 + p) + ",");
             String[] f = line.split(",");
-            CorrectionComparison c = CorrectionComparison.of(nf, input(p).normalize()); // as the single command
+            CorrectionComparison c = new NetworkCorrector(nf).compare(input(p).normalize()); // as the single command
             assertThat(quaternion(f, 5)).isEqualTo(c.netCorrected());
             assertThat(quaternion(f, 9)).isEqualTo(c.exact().corrected());
             assertThat(Double.parseDouble(f[13])).isEqualTo(c.angleDeg());

@@ -17,6 +17,7 @@ import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.evolution.EvolutionState;
 import org.evojoint.evolution.GenerationStats;
 import org.evojoint.io.InputFileException;
+import org.evojoint.io.OutputPathException;
 import org.evojoint.io.Json;
 import org.evojoint.testing.TinyRuns;
 import org.junit.jupiter.api.Test;
@@ -160,8 +161,13 @@ class EvolutionRunResumeTest {
         assertThat(empty.resolve(EvolutionRun.CONFIG)).exists();
         assertThat(tmp.resolve("a/b").resolve(EvolutionRun.CONFIG)).exists();
         Files.writeString(tmp.resolve("file"), "");
+        // an output path of the wrong kind is a file-system error (exit code 4), as a file where its parent
+        // directory should be is: not "bad input" (issue 6, fault 9)
         assertThatThrownBy(() -> EvolutionRun.create(CONFIG, tmp.resolve("file"), true))
-                .isInstanceOf(InputFileException.class);
+                .isInstanceOf(OutputPathException.class).hasMessageContaining("exists and is not a directory");
+        assertThatThrownBy(() -> EvolutionRun.create(CONFIG, tmp.resolve("file/sub"), true))
+                .isInstanceOf(OutputPathException.class)
+                .hasMessageContaining(tmp.resolve("file") + " is a file, not a directory");
         assertThatThrownBy(() -> EvolutionRun.open(tmp.resolve("nowhere"))).isInstanceOf(InputFileException.class);
     }
 

@@ -17,6 +17,7 @@ import java.util.regex.Pattern;
 
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
+import org.evojoint.dataset.InputMode;
 import org.evojoint.network.Network;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -112,21 +113,30 @@ class NetFormatDocTest {
             files.add(Files.writeString(dir.resolve("net" + d + ".json"), Json.write(docs.get(d))));
         }
         List<double[][]> python = python(script, files, in);
-        int compared = 0;
+        int compared = 0, swingNets = 0;
         double maxDiff = 0;
         for (int d = 0; d < docs.size(); d++) {
-            double[][] java = NetFile.read(files.get(d)).network().forward(in, n);
-            for (int c = 0; c < 4; c++) {
+            NetFile nf = NetFile.read(files.get(d));
+            swingNets += nf.inputMode() == InputMode.SWING ? 1 : 0;
+            double[][] fed = new double[4][n];
+            nf.inputMode().netInputs(in, n, nf.limbAxis(), fed);
+            double[][] java = new double[8][];
+            System.arraycopy(nf.network().forward(fed, n), 0, java, 0, 4);
+            double[][] corrected = new double[4][n];
+            new org.evojoint.correction.NetworkCorrector(nf).correct(in, n, corrected);
+            System.arraycopy(corrected, 0, java, 4, 4);
+            for (int c = 0; c < 8; c++) {
                 for (int i = 0; i < n; i++) {
                     maxDiff = Math.max(maxDiff, Math.abs(java[c][i] - python.get(d)[c][i]));
                     compared++;
                 }
             }
-            assertThat(python.get(d)).as("net %d: Python and Java outputs (largest difference so far %s)", d, maxDiff)
-                    .isEqualTo(java);
+            assertThat(python.get(d)).as("net %d (%s mode): Python and Java raw outputs and corrected orientations"
+                    + " (largest difference so far %s)", d, nf.inputMode().label(), maxDiff).isEqualTo(java);
         }
-        System.out.printf("net-format.md Python evaluator: %d outputs of %d nets, largest difference %s%n",
-                compared, docs.size(), maxDiff);
+        assertThat(swingNets).as("nets in swing mode among %d", docs.size()).isBetween(3, docs.size() - 3);
+        System.out.printf("net-format.md Python evaluator: %d outputs and corrections of %d nets (%d in swing mode),"
+                + " largest difference %s%n", compared, docs.size(), swingNets, maxDiff);
     }
 
     @Test
@@ -156,8 +166,9 @@ class NetFormatDocTest {
     }
 
     /**
-     * Evaluates every net with the documented {@code load} and {@code evaluate}, in one Python process (starting
-     * one per net would take most of the test's time); outputs component-major, one array per net.
+     * Evaluates every net with the documented {@code load}, {@code evaluate} and {@code correct}, in one Python
+     * process (starting one per net would take most of the test's time); per net, component-major, the four raw
+     * outputs then the four components of the corrected orientation.
      */
     private static List<double[][]> python(Path script, List<Path> nets, double[][] in) throws Exception {
         int n = in[0].length;
@@ -174,7 +185,7 @@ class NetFormatDocTest {
                 "for path in sys.argv[2:]:",
                 "    net = evojoint_net.load(path)",
                 "    for q in qs:",
-                "        print(' '.join(repr(v) for v in evojoint_net.evaluate(net, q)))",
+                "        print(' '.join(repr(v) for v in evojoint_net.evaluate(net, q) + evojoint_net.correct(net, q)))",
                 "");
         List<String> command = new ArrayList<>(List.of("python3", "-c", driver, script.getParent().toString()));
         nets.forEach(p -> command.add(p.toString()));
@@ -182,10 +193,10 @@ class NetFormatDocTest {
         assertThat(rows).hasSize(n * nets.size());
         List<double[][]> out = new ArrayList<>();
         for (int d = 0; d < nets.size(); d++) {
-            double[][] o = new double[4][n];
+            double[][] o = new double[8][n];
             for (int i = 0; i < n; i++) {
                 double[] v = numbers(rows.get(d * n + i).split(" "));
-                for (int c = 0; c < 4; c++) {
+                for (int c = 0; c < 8; c++) {
                     o[c][i] = v[c];
                 }
             }

@@ -9,6 +9,7 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
@@ -115,7 +116,8 @@ final class RandomNets {
         prov.put("createdBy", "RandomNets");
         prov.put("seed", rnd.nextLong());
         prov.put("fitness", rnd.nextDouble());
-        return new NetFile(net, rnd.nextBoolean() ? TargetKind.CORRECTION : TargetKind.CORRECTED, axis, c, prov);
+        TargetKind target = rnd.nextBoolean() ? TargetKind.CORRECTION : TargetKind.CORRECTED;
+        return new NetFile(net, target, rnd.nextBoolean() ? InputMode.SWING : InputMode.QUATERNION, axis, c, prov);
     }
 
     /**

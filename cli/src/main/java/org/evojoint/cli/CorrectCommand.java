@@ -6,9 +6,14 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 
 import org.evojoint.constraint.Joint;
+import org.evojoint.correction.BatchCorrection;
+import org.evojoint.correction.CorrectionComparison;
+import org.evojoint.correction.NetworkCorrector;
+import org.evojoint.correction.TrainingDomain;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
+import org.evojoint.quaternion.QuaternionArrays;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -31,9 +36,10 @@ import picocli.CommandLine.Model.CommandSpec;
                 + " and the network's classification. Negative components are values, not options, for example:",
             "  evojoint correct net.json 0.5 -0.5 0.5 -0.5",
             "With --in, correct every orientation of a CSV file whose header names columns w,x,y,z (or"
-                + " in_w,in_x,in_y,in_z; other columns are kept) and write the rows with the network-corrected and"
-                + " exact corrected orientations, the angle between them, the endpoint distance, the validity and"
-                + " the network's classification appended."})
+                + " in_w,in_x,in_y,in_z, as in a dataset file; other columns are kept) and write the rows with the"
+                + " network-corrected and exact corrected orientations, the angle between them, the endpoint"
+                + " distance, the validity and the network's classification appended (prefixed with correct_ when"
+                + " the input has a column of the same name). The file is streamed: any size runs in little memory."})
 final class CorrectCommand implements Callable<Integer> {
 
     @Spec
@@ -93,7 +99,10 @@ final class CorrectCommand implements Callable<Integer> {
         Quaternion q0 = new Quaternion(w, x, y, z);
         Quaternion q = orientation(q0);
         NetFile nf = NetFile.read(net);
-        CorrectionComparison c = CorrectionComparison.of(nf, q);
+        CorrectionComparison c = new NetworkCorrector(nf).compare(q);
+        TrainingDomain.Counter domain = TrainingDomain.of(nf).counter(nf.limbAxis());
+        domain.add(q.w(), q.x(), q.y(), q.z());
+        warn(domain.warning(net.toString()));
         PrintWriter pw = spec.commandLine().getOut();
         if (json) {
             pw.print(Json.write(CorrectReport.json(c, q0)));
@@ -106,7 +115,8 @@ final class CorrectCommand implements Callable<Integer> {
     private int batch() {
         NetFile nf = NetFile.read(net);
         Outputs.checkFile(out, force);
-        BatchCorrection.Summary s = BatchCorrection.run(nf, in, out, normalize);
+        BatchCorrection.Summary s = BatchCorrection.run(nf, net.toString(), in, out, normalize);
+        warn(s.warning());
         PrintWriter pw = spec.commandLine().getOut();
         if (json) {
             pw.print(Json.write(Json.mapper().valueToTree(s)));
@@ -116,22 +126,39 @@ final class CorrectCommand implements Callable<Integer> {
             pw.printf(Locale.ROOT, "network against exact: mean angle %.4f deg, largest %.4f deg, mean endpoint"
                     + " distance %.5f; classified otherwise than valid: %d%n", s.meanAngleDeg(), s.maxAngleDeg(),
                     s.meanDistance(), s.misclassified());
+            if (!s.addedColumns().equals(BatchCorrection.ADDED)) {
+                pw.println("the input has a column named as an added one, so the added columns are prefixed: "
+                        + s.addedColumns());
+            }
             pw.println("wrote " + out);
         }
         return ExitCodes.OK;
     }
 
-    /** The unit orientation to correct; a quaternion off unit length is refused unless --normalize is given. */
+    private void warn(String warning) {
+        if (warning != null) {
+            PrintWriter err = spec.commandLine().getErr();
+            err.println("evojoint: " + warning);
+            err.flush();
+        }
+    }
+
+    /**
+     * The unit orientation to correct; a quaternion off unit length is refused unless --normalize is given. The
+     * norm is computed with scaling, so any finite non-zero quaternion (1e-300, or 1e200 components) normalises
+     * and messages state its true norm.
+     */
     private Quaternion orientation(Quaternion given) {
         if (!given.isFinite()) {
             throw new CliException(ExitCodes.USAGE, "W, X, Y and Z must be finite numbers, got " + given);
         }
-        if (given.norm() == 0) {
+        double norm = QuaternionArrays.scaledNorm(given.w(), given.x(), given.y(), given.z());
+        if (norm == 0) {
             throw new CliException(ExitCodes.BAD_INPUT, "the quaternion " + given + " is zero, which is no rotation");
         }
-        if (!normalize && !given.isUnit(Joint.UNIT_TOLERANCE)) {
+        if (!normalize && Math.abs(norm - 1) > Joint.UNIT_TOLERANCE) {
             throw new CliException(ExitCodes.BAD_INPUT, "the quaternion " + given + " is not of unit length (norm "
-                    + given.norm() + "); pass --normalize to normalise it");
+                    + norm + "); pass --normalize to normalise it");
         }
         // also within the tolerance: the network and the exact correction then see the same unit quaternion
         return given.normalize();

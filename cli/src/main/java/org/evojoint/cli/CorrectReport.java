@@ -8,6 +8,8 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.constraint.Correction;
+import org.evojoint.correction.CorrectionComparison;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
 
@@ -19,11 +21,14 @@ final class CorrectReport {
 
     static void print(PrintWriter w, String title, NetFile nf, CorrectionComparison c, Quaternion given) {
         Correction e = c.exact();
-        w.printf(Locale.ROOT, "%s%n  target %s, limb %s, %s%n", title, c.target().label(), nf.limbAxis(),
-                nf.joint().constraint());
+        w.printf(Locale.ROOT, "%s%n  target %s, input mode %s, limb %s, %s%n", title, c.target().label(),
+                c.inputMode().label(), nf.limbAxis(), nf.joint().constraint());
         // one quaternion per line: side by side they would not fit a terminal
         w.printf(Locale.ROOT, "  %-22s %s%s%n", "input (w, x, y, z)", q(c.input()),
                 c.input().equals(given) ? "" : " (normalised)");
+        if (c.inputMode() == InputMode.SWING) {
+            w.printf(Locale.ROOT, "  %-22s %s%n", "network input (swing)", q(c.netInput()));
+        }
         w.printf(Locale.ROOT, "  %-22s %s%n", "network output (raw)", q(c.output()));
         w.printf(Locale.ROOT, "  %-22s %s%n", "correction, network", q(c.netCorrection()));
         w.printf(Locale.ROOT, "  %-22s %s%n", "correction, exact", q(e.correction()));
@@ -48,6 +53,8 @@ final class CorrectReport {
         o.set("given", array(given));
         o.set("input", array(c.input()));
         o.put("target", c.target().label());
+        o.put("inputMode", c.inputMode().label());
+        o.set("networkInput", array(c.netInput()));
         o.set("output", array(c.output()));
         ObjectNode net = o.putObject("network");
         net.set("correction", array(c.netCorrection()));

@@ -6,6 +6,7 @@ import java.util.EnumMap;
 import java.util.Map;
 import java.util.concurrent.Callable;
 
+import org.evojoint.correction.TrainingDomain;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
@@ -72,16 +73,28 @@ final class EvalCommand implements Callable<Integer> {
         }
         Map<Split, double[][]> outputs = new EnumMap<>(Split.class);
         Map<Split, ErrorReport> reports = new EnumMap<>(Split.class);
+        TrainingDomain.Counter domain = TrainingDomain.of(nf).counter(nf.limbAxis());
         for (Split s : Split.values()) {
             PatternSet set = dataset.split(s);
             if (!set.isEmpty()) {
-                double[][] o = nf.network().forward(set.inputs(), set.size());
+                // the network is fed as its input mode says: the inputs, or their swings
+                double[][] fed = nf.inputMode().trainingSet(set, nf.target(), nf.limbAxis()).inputs();
+                double[][] o = nf.network().forward(fed, set.size());
                 outputs.put(s, o);
-                reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.limbAxis(), thresholdDeg));
+                reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.inputMode(), nf.limbAxis(), thresholdDeg));
+                double[][] in = set.inputs();
+                for (int i = 0; i < set.size(); i++) {
+                    domain.add(in[0][i], in[1][i], in[2][i], in[3][i]);
+                }
             }
         }
         if (reports.isEmpty()) {
             throw new CliException(ExitCodes.BAD_INPUT, data + ": the file has no patterns");
+        }
+        String warning = domain.warning(net.toString());
+        if (warning != null) {
+            spec.commandLine().getErr().println("evojoint: " + warning);
+            spec.commandLine().getErr().flush();
         }
         if (out != null) {
             NetOutputsCsv.write(out, file, outputs);

@@ -11,6 +11,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import org.evojoint.constraint.InvalidConstraintException;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
@@ -194,8 +195,9 @@ public final class ConfigReader {
         TargetKind target = TargetKind.fromLabel(s.choice("target", "correction", List.of("correction", "corrected")));
         double share = s.optionalNumber("invalidShare", 0, 1);
         long seed = s.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
+        InputMode inputMode = InputMode.fromLabel(s.choice("inputMode", "swing", List.of("swing", "quaternion")));
         s.finish();
         return new DatasetSpec(sampler, train, validation, test, hemisphere, target,
-                Double.isNaN(share) ? OptionalDouble.empty() : OptionalDouble.of(share), seed);
+                Double.isNaN(share) ? OptionalDouble.empty() : OptionalDouble.of(share), seed, inputMode);
     }
 }

@@ -121,6 +121,7 @@ public final class ConfigWriter {
             o.putNull("invalidShare");
         }
         o.put("seed", d.seed());
+        o.put("inputMode", d.inputMode().label());
         return o;
     }
 

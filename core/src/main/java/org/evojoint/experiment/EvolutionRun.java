@@ -19,6 +19,7 @@ import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.evolution.Evaluation;
 import org.evojoint.evolution.EvolutionListener;
@@ -69,7 +70,9 @@ public final class EvolutionRun {
         this.digest = digest(ConfigWriter.toJsonString(config));
         this.data = DatasetGenerator.generate(config.joint(), config.dataset());
         this.layout = new GenomeLayout(4, 4, config.evolution(), config.training());
-        EvolutionProblem problem = new EvolutionProblem(layout, data.train(), data.validation(), config.training(),
+        InputMode mode = config.dataset().inputMode();
+        EvolutionProblem problem = new EvolutionProblem(layout, fed(mode, data.train()), fed(mode, data.validation()),
+                config.training(),
                 new Fitness(config.evolution().regularizationWeight()));
         this.ga = new GeneticAlgorithm(problem, config.evolution());
     }
@@ -204,15 +207,21 @@ public final class EvolutionRun {
         provenance.put("generation", end.bestGeneration());
         provenance.put("fitness", best.fitness());
         provenance.set("metrics", metrics.deepCopy());
-        new NetFile(net, config.dataset().target(), config.limbAxis(), config.constraint(), provenance)
+        new NetFile(net, config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
+                config.constraint(), provenance)
                 .write(dir.resolve(BEST_NET));
         AtomicFiles.writeString(dir.resolve(SUMMARY), Json.write(summary));
         return summary;
     }
 
     private ErrorReport evaluate(Network net, PatternSet set) {
-        double[][] out = net.forward(set.inputs(), set.size());
-        return Metrics.evaluate(set, out, config.dataset().target(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
+        return Metrics.evaluate(net, set, config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
+                Metrics.DEFAULT_THRESHOLD_DEG);
+    }
+
+    /** The patterns the network is trained and scored on: those of the input mode ({@link InputMode#trainingSet}). */
+    private PatternSet fed(InputMode mode, PatternSet set) {
+        return mode.trainingSet(set, config.dataset().target(), config.limbAxis());
     }
 
     private static ThreadFactory daemonThreads() {

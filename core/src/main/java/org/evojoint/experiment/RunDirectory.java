@@ -7,7 +7,8 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 
-import org.evojoint.io.InputFileException;
+import org.evojoint.io.AtomicFiles;
+import org.evojoint.io.OutputPathException;
 
 /** The overwrite policy of output directories: a non-empty directory is used only when the caller forces it. */
 public final class RunDirectory {
@@ -31,7 +32,7 @@ public final class RunDirectory {
     public static void prepare(Path dir, boolean force, List<String> replaced, String advice) {
         try {
             if (Files.exists(dir) && !Files.isDirectory(dir)) {
-                throw new InputFileException(dir, "exists and is not a directory");
+                throw new OutputPathException(dir, "exists and is not a directory; give a directory for the run");
             }
             if (Files.isDirectory(dir)) {
                 boolean empty;
@@ -45,6 +46,7 @@ public final class RunDirectory {
                     Files.deleteIfExists(dir.resolve(f));
                 }
             }
+            AtomicFiles.checkCreatable(dir, dir);
             Files.createDirectories(dir);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot prepare " + dir + ": " + e.getMessage(), e);

@@ -10,6 +10,8 @@ import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.netfile.NetFile;
@@ -50,7 +52,9 @@ public final class TrainingRun {
         double[] w0 = init != null ? init.parameters()
                 : WeightInit.initialize(t, tc.weightInit(), tc.initRange(), Rng.stream(seed, 2));
         long t0 = System.nanoTime();
-        TrainingResult r = tc.trainer().train(t, w0, data.train(), tc.maxEpochs(), tc.rprop().initialStep());
+        InputMode mode = config.dataset().inputMode();
+        PatternSet fed = mode.trainingSet(data.train(), config.dataset().target(), config.limbAxis());
+        TrainingResult r = tc.trainer().train(t, w0, fed, tc.maxEpochs(), tc.rprop().initialStep());
         double seconds = (System.nanoTime() - t0) / 1e9;
         Network net = Network.of(t, r.params());
         ObjectNode summary = JsonNodeFactory.instance.objectNode();
@@ -64,8 +68,8 @@ public final class TrainingRun {
         for (Split s : Split.values()) {
             if (!data.split(s).isEmpty()) {
                 var set = data.split(s);
-                metrics.set(s.label(), RunSummary.metrics(Metrics.evaluate(set, net.forward(set.inputs(), set.size()),
-                        config.dataset().target(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG)));
+                metrics.set(s.label(), RunSummary.metrics(Metrics.evaluate(net, set, config.dataset().target(), mode,
+                        config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG)));
             }
         }
         ObjectNode provenance = JsonNodeFactory.instance.objectNode();
@@ -75,7 +79,7 @@ public final class TrainingRun {
         provenance.put("epochs", r.epochs());
         provenance.set("metrics", metrics.deepCopy());
         AtomicFiles.writeString(dir.resolve(EvolutionRun.CONFIG), ConfigWriter.toJsonString(config));
-        new NetFile(net, config.dataset().target(), config.limbAxis(), config.constraint(), provenance)
+        new NetFile(net, config.dataset().target(), mode, config.limbAxis(), config.constraint(), provenance)
                 .write(dir.resolve(NET));
         double denom = (double) data.train().size() * t.outputCount();
         AtomicFiles.writeText(dir.resolve(CURVE), w -> {

@@ -24,16 +24,33 @@ public final class TextInput {
     public static <T> T read(Path path, Body<T> body) {
         try (BufferedReader r = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
             return body.read(r);
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(path, "no such file");
-        } catch (AccessDeniedException e) {
-            throw new InputFileException(path, "permission denied");
-        } catch (MalformedInputException e) {
-            throw new InputFileException(path, "not a UTF-8 text file");
         } catch (IOException e) {
-            throw new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
-                    : "cannot read: " + e.getMessage());
+            throw failure(path, e);
         }
+    }
+
+    /** The file opened for reading line by line, for readers that stream; failures as {@link #failure}. */
+    public static BufferedReader open(Path path) {
+        try {
+            return Files.newBufferedReader(path, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw failure(path, e);
+        }
+    }
+
+    /** The one-line error for a failure to read {@code path}. */
+    public static InputFileException failure(Path path, IOException e) {
+        if (e instanceof NoSuchFileException) {
+            return new InputFileException(path, "no such file");
+        }
+        if (e instanceof AccessDeniedException) {
+            return new InputFileException(path, "permission denied");
+        }
+        if (e instanceof MalformedInputException) {
+            return new InputFileException(path, "not a UTF-8 text file");
+        }
+        return new InputFileException(path, Files.isDirectory(path) ? "is a directory, not a file"
+                : "cannot read: " + e.getMessage());
     }
 
     /** The first line without a byte-order mark some editors write, or null for an empty file. */

@@ -1,7 +1,9 @@
 package org.evojoint.metrics;
 
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.network.Network;
 import org.evojoint.quaternion.QuaternionArrays;
 import org.evojoint.quaternion.Vec3;
 
@@ -20,6 +22,10 @@ import org.evojoint.quaternion.Vec3;
  *   <li>Validity: the network classifies a pattern invalid when its correction turns by more than the
  *       threshold: the rotation angle of {@code o} (target {@code correction}), or the angle between {@code o}
  *       and the input (target {@code corrected}).</li>
+ *   <li>Input mode ({@link InputMode}): in swing mode the network is fed the swing {@code s} of each input
+ *       {@code q}; its correction {@code k} ({@code o}, or {@code o s*} for target {@code corrected}) is applied
+ *       to {@code q} itself and compared with {@code q}'s own target. SSE then compares the outputs with the
+ *       targets the network was trained on, those of the swings ({@link InputMode#trainingSet}).</li>
  * </ul>
  */
 public final class Metrics {
@@ -45,12 +51,29 @@ public final class Metrics {
 
     /**
      * All measures of the outputs {@code outputs[c][i]} (component-major, as the batch evaluator produces
-     * them) on {@code data}.
+     * them) on {@code data}, for a network fed the inputs themselves ({@link InputMode#QUATERNION}).
      */
     public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target, Vec3 limbAxis,
                                        double thresholdDeg) {
+        return evaluate(data, outputs, target, InputMode.QUATERNION, limbAxis, thresholdDeg);
+    }
+
+    /** All measures of {@code net} on {@code data}, fed as {@code mode} says. */
+    public static ErrorReport evaluate(Network net, PatternSet data, TargetKind target, InputMode mode,
+                                       Vec3 limbAxis, double thresholdDeg) {
+        double[][] in = mode.trainingSet(data, target, limbAxis).inputs();
+        return evaluate(data, net.forward(in, data.size()), target, mode, limbAxis, thresholdDeg);
+    }
+
+    /**
+     * All measures of the outputs {@code outputs[c][i]} of a network fed as {@code mode} says (the outputs for
+     * the inputs {@code mode.trainingSet(data, target, limbAxis).inputs()}) on {@code data}.
+     */
+    public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target, InputMode mode,
+                                       Vec3 limbAxis, double thresholdDeg) {
         int n = data.size();
-        double[][] in = data.inputs(), tg = data.targets();
+        PatternSet fed = mode.trainingSet(data, target, limbAxis);
+        double[][] in = data.inputs(), tg = data.targets(), s = fed.inputs();
         double threshold = Math.toRadians(thresholdDeg);
         double sumPy = 0, maxPy = 0, sumAng = 0, maxAng = 0;
         long tp = 0, fp = 0, tn = 0, fn = 0;
@@ -62,7 +85,8 @@ public final class Metrics {
             }
             unitOrIdentity(o);
             double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
-            networkCorrected(o, qw, qx, qy, qz, target, net);
+            double sw = s[0][i], sx = s[1][i], sy = s[2][i], sz = s[3][i];
+            networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, target, net);
             if (target == TargetKind.CORRECTION) {
                 QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], qw, qx, qy, qz, ideal, 0);
             } else {
@@ -70,7 +94,7 @@ public final class Metrics {
                     ideal[c] = tg[c][i];
                 }
             }
-            double turn = turn(o, qw, qx, qy, qz, target);
+            double turn = turn(o, sw, sx, sy, sz, target);
             QuaternionArrays.rotate(net[0], net[1], net[2], net[3], limbAxis.x(), limbAxis.y(), limbAxis.z(), eNet, 0);
             QuaternionArrays.rotate(ideal[0], ideal[1], ideal[2], ideal[3], limbAxis.x(), limbAxis.y(), limbAxis.z(),
                     eIdeal, 0);
@@ -95,29 +119,46 @@ public final class Metrics {
                 fn++;
             }
         }
-        double sse = sse(outputs, tg, n);
+        double sse = sse(outputs, fed.targets(), n);
         return new ErrorReport(n, sse, n == 0 ? Double.NaN : sse / (4.0 * n), n == 0 ? Double.NaN : sumPy / n,
                 maxPy, n == 0 ? Double.NaN : sumAng / n, maxAng, thresholdDeg, new Confusion(tp, fp, tn, fn));
     }
 
     /**
      * Writes to {@code out[0..3]} the network-corrected orientation for the unit output {@code o} (see
-     * {@link #unitOrIdentity}) and the input {@code q}: {@code o q} for target {@code correction}, {@code o} for
-     * {@code corrected}. The single-query path uses it too, so both apply a network the same way.
+     * {@link #unitOrIdentity}) and the input {@code q} fed to the network as itself: {@code o q} for target
+     * {@code correction}, {@code o} for {@code corrected}.
      */
     public static void networkCorrected(double[] o, double qw, double qx, double qy, double qz, TargetKind target,
                                         double[] out) {
+        networkCorrected(o, qw, qx, qy, qz, qw, qx, qy, qz, target, out);
+    }
+
+    /**
+     * Writes to {@code out[0..3]} the network-corrected orientation for the unit output {@code o} of a network fed
+     * {@code s} for the input {@code q} ({@code s = q}, or its swing): the correction is {@code k = o} (target
+     * {@code correction}) or {@code k = o s*} (target {@code corrected}), applied as {@code k q}. When
+     * {@code s = +-q} the corrected orientation is {@code o} itself (the same rotation as {@code o s* q}, without
+     * its rounding), so both input modes agree bit for bit where the swing is the input. The single-query and
+     * batch correction paths use it too, so that all apply a network the same way.
+     */
+    public static void networkCorrected(double[] o, double qw, double qx, double qy, double qz, double sw, double sx,
+                                        double sy, double sz, TargetKind target, double[] out) {
         if (target == TargetKind.CORRECTION) {
             QuaternionArrays.multiply(o[0], o[1], o[2], o[3], qw, qx, qy, qz, out, 0);
-        } else {
+        } else if ((sw == qw && sx == qx && sy == qy && sz == qz) || (sw == -qw && sx == -qx && sy == -qy && sz == -qz)) {
             System.arraycopy(o, 0, out, 0, 4);
+        } else {
+            double[] k = new double[4];
+            QuaternionArrays.multiply(o[0], o[1], o[2], o[3], sw, -sx, -sy, -sz, k, 0); // k = o s*
+            QuaternionArrays.multiply(k[0], k[1], k[2], k[3], qw, qx, qy, qz, out, 0);
         }
     }
 
     /**
-     * The angle in radians by which the network's correction turns, for the unit output {@code o} and input
-     * {@code q}: the rotation angle of {@code o} (target {@code correction}) or the angle between {@code o} and
-     * {@code q} (target {@code corrected}). Above the threshold the network classifies the input invalid.
+     * The angle in radians by which the network's correction turns, for the unit output {@code o} and the
+     * network's input {@code q} (the orientation, or its swing in swing mode): the rotation angle of {@code o}
+     * (target {@code correction}) or the angle between {@code o} and {@code q} (target {@code corrected}). Above the threshold the network classifies the input invalid.
      */
     public static double turn(double[] o, double qw, double qx, double qy, double qz, TargetKind target) {
         if (target == TargetKind.CORRECTION) {

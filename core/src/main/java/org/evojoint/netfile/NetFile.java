@@ -22,6 +22,7 @@ import org.evojoint.config.ConstraintConfig;
 import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
@@ -53,15 +54,18 @@ import org.evojoint.quaternion.Vec3;
  *
  * @param network    the network (gain 1 everywhere: any gains are folded here)
  * @param target     what the outputs represent
+ * @param inputMode  what the network is fed for an orientation {@code q}: {@code q} or its swing
+ *                   ({@code io.inputMode}; a file without it, as every version-1 file, means {@code quaternion})
  * @param limbAxis   the limb's rest direction (normalised here)
  * @param constraint the constraint the network was trained on
  * @param provenance free-form metadata (resolved configuration, seed, fitness, metrics, ...)
  */
-public record NetFile(Network network, TargetKind target, Vec3 limbAxis, ConstraintConfig constraint,
-                      ObjectNode provenance) {
+public record NetFile(Network network, TargetKind target, InputMode inputMode, Vec3 limbAxis,
+                      ConstraintConfig constraint, ObjectNode provenance) {
 
     public static final String FORMAT = "evojoint-net";
-    public static final int VERSION = 1;
+    /** The version written; version 1 (without {@code io.inputMode}) is read too. */
+    public static final int VERSION = 2;
     /** The quaternion components, in the order of the four inputs and of the four outputs. */
     public static final List<String> COMPONENTS = List.of("w", "x", "y", "z");
     private static final JsonNodeFactory F = JsonNodeFactory.instance;
@@ -69,10 +73,12 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             "provenance");
     private static final Set<String> NODE_KEYS = Set.of("id", "role", "name", "activation", "bias");
     private static final Set<String> LINK_KEYS = Set.of("from", "to", "weight");
-    private static final Set<String> IO_KEYS = Set.of("inputs", "outputs", "target", "limbAxis");
+    private static final Set<String> IO_KEYS_V1 = Set.of("inputs", "outputs", "target", "limbAxis");
+    private static final Set<String> IO_KEYS = Set.of("inputs", "outputs", "target", "inputMode", "limbAxis");
 
     public NetFile {
         Objects.requireNonNull(target, "target");
+        Objects.requireNonNull(inputMode, "inputMode");
         Objects.requireNonNull(constraint, "constraint");
         network = network.foldGains();
         if (network.topology().inputCount() != 4 || network.topology().outputCount() != 4) {
@@ -83,6 +89,12 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
         limbAxis = limbAxis.normalize();
         constraint = normalized(constraint);
         provenance = provenance == null ? F.objectNode() : provenance.deepCopy();
+    }
+
+    /** A net fed the orientation itself ({@link InputMode#QUATERNION}), the paper's input. */
+    public NetFile(Network network, TargetKind target, Vec3 limbAxis, ConstraintConfig constraint,
+                   ObjectNode provenance) {
+        this(network, target, InputMode.QUATERNION, limbAxis, constraint, provenance);
     }
 
     /** The same constraint with unit directions; a degenerate one is refused here rather than when it is used. */
@@ -146,6 +158,7 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             outs.add(c);
         }
         io.put("target", target.label());
+        io.put("inputMode", inputMode.label());
         io.set("limbAxis", ConfigWriter.direction(limbAxis));
         root.set("constraint", ConfigWriter.constraint(constraint));
         root.set("provenance", provenance.deepCopy());
@@ -181,9 +194,9 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
                     + (version == null ? "nothing" : version.toString()));
         }
         // compare exactly: asInt() would read 4294967297 as 1
-        if (!version.canConvertToInt() || version.asInt() != VERSION) {
+        if (!version.canConvertToInt() || version.asInt() < 1 || version.asInt() > VERSION) {
             throw new IllegalArgumentException("net format version " + version.asText() + " is not supported (this"
-                    + " evojoint reads version " + VERSION + ")");
+                    + " evojoint reads versions 1 to " + VERSION + ")");
         }
         onlyKeys(root, "", TOP_KEYS);
         Parsed net = network(array(root, "nodes"), array(root, "links"));
@@ -191,7 +204,7 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
         if (io == null || !io.isObject()) {
             throw new IllegalArgumentException("\"io\" " + (io == null ? "is required" : "must be an object"));
         }
-        onlyKeys(io, "io.", IO_KEYS);
+        onlyKeys(io, "io.", version.asInt() == 1 ? IO_KEYS_V1 : IO_KEYS);
         components(io.get("inputs"), "io.inputs");
         components(io.get("outputs"), "io.outputs");
         JsonNode targetNode = io.get("target");
@@ -201,12 +214,18 @@ public record NetFile(Network network, TargetKind target, Vec3 limbAxis, Constra
             throw new IllegalArgumentException("io.target must be \"correction\" or \"corrected\", got "
                     + (targetNode == null ? "nothing" : targetNode.toString()));
         }
+        JsonNode modeNode = io.get("inputMode");
+        InputMode mode = modeNode == null ? InputMode.QUATERNION
+                : modeNode.isTextual() ? InputMode.fromLabel(modeNode.asText()) : null;
+        if (mode == null) {
+            throw new IllegalArgumentException("io.inputMode must be \"swing\" or \"quaternion\", got " + modeNode);
+        }
         RunConfig joint = joint(io.get("limbAxis"), root.get("constraint"));
         JsonNode prov = root.get("provenance");
         if (prov != null && !prov.isObject()) {
             throw new IllegalArgumentException("\"provenance\" must be an object");
         }
-        return new NetFile(Network.of(net.topology, net.params), target, joint.limbAxis(), joint.constraint(),
+        return new NetFile(Network.of(net.topology, net.params), target, mode, joint.limbAxis(), joint.constraint(),
                 prov == null ? null : (ObjectNode) prov);
     }
 

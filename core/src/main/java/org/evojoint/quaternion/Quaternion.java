@@ -102,8 +102,8 @@ public record Quaternion(double w, double x, double y, double z) {
      */
     public Quaternion normalize() {
         double n = norm();
-        if (n == 0 && isFinite() && (w != 0 || x != 0 || y != 0 || z != 0)) {
-            // the squared norm underflowed: rescale by the largest component first
+        if ((n == 0 || n == Double.POSITIVE_INFINITY) && isFinite() && (w != 0 || x != 0 || y != 0 || z != 0)) {
+            // the squared norm underflowed or overflowed: rescale by the largest component first
             double m = Math.max(Math.max(Math.abs(w), Math.abs(x)), Math.max(Math.abs(y), Math.abs(z)));
             return new Quaternion(w / m, x / m, y / m, z / m).normalize();
         }

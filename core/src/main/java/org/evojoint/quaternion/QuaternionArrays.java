@@ -55,6 +55,21 @@ public final class QuaternionArrays {
         return n;
     }
 
+    /**
+     * The Euclidean norm of {@code (w, x, y, z)} without overflow or underflow in the squares: the components
+     * are scaled by a power of two (exactly) near the largest one first. {@code (1e200, 1e200, 0, 0)} has norm
+     * 1.414e200 and {@code (1e-300, 0, 0, 0)} has 1e-300, where the plain formula says infinity and zero.
+     */
+    public static double scaledNorm(double w, double x, double y, double z) {
+        double m = Math.max(Math.max(Math.abs(w), Math.abs(x)), Math.max(Math.abs(y), Math.abs(z)));
+        if (m == 0 || !Double.isFinite(m)) {
+            return m == 0 ? 0 : Math.sqrt(w * w + x * x + y * y + z * z); // NaN or infinity as it is
+        }
+        int e = Math.getExponent(m);
+        double sw = Math.scalb(w, -e), sx = Math.scalb(x, -e), sy = Math.scalb(y, -e), sz = Math.scalb(z, -e);
+        return Math.scalb(Math.sqrt(sw * sw + sx * sx + sy * sy + sz * sz), e);
+    }
+
     /** The geodesic angle between two unit rotations; see {@link Quaternion#geodesicAngle}. */
     public static double geodesicAngle(double aw, double ax, double ay, double az,
                                        double bw, double bx, double by, double bz) {

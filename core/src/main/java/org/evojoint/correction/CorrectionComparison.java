@@ -1,0 +1,37 @@
+package org.evojoint.correction;
+
+import org.evojoint.constraint.Correction;
+import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.metrics.Metrics;
+import org.evojoint.quaternion.Quaternion;
+
+/**
+ * One orientation corrected by a network and exactly. The network's output is applied as {@link Metrics} applies
+ * it (normalised, a zero output counting as the identity, the input mode honoured), so these numbers are what
+ * {@code eval} would report for a one-pattern dataset. Immutable.
+ *
+ * @param input            the unit orientation {@code q}
+ * @param target           what the network outputs
+ * @param inputMode        what the network is fed for {@code q}
+ * @param netInput         what it was fed: {@code q}, or its swing {@code s}
+ * @param output           the raw network output
+ * @param netCorrection    the network's correction {@code k}: its unit output {@code o} (target
+ *                         {@code correction}), or {@code o} times the inverse of the network's input (target
+ *                         {@code corrected})
+ * @param netCorrected     the network-corrected orientation {@code k q} (for target {@code corrected} fed
+ *                         {@code q} itself, {@code o})
+ * @param exact            the exact correction of {@code q}
+ * @param angleDeg         the geodesic angle between the network-corrected and the exact corrected orientations
+ * @param endpointDistance the distance between the limb endpoints under those two orientations (the Pythagorean
+ *                         error; limb length 1)
+ * @param turnDeg          the angle by which the network's correction turns
+ * @param thresholdDeg     the turn above which the network counts as classifying the input invalid
+ * @param networkInvalid   whether the network classifies the input invalid (turn above the threshold, compared in
+ *                         radians exactly as {@link Metrics#evaluate} compares it)
+ */
+public record CorrectionComparison(Quaternion input, TargetKind target, InputMode inputMode, Quaternion netInput,
+                                   Quaternion output, Quaternion netCorrection, Quaternion netCorrected,
+                                   Correction exact, double angleDeg, double endpointDistance, double turnDeg,
+                                   double thresholdDeg, boolean networkInvalid) {
+}

@@ -1,0 +1,174 @@
+package org.evojoint.correction;
+
+import java.util.Objects;
+
+import org.evojoint.constraint.Correction;
+import org.evojoint.constraint.Joint;
+import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.metrics.Metrics;
+import org.evojoint.netfile.NetFile;
+import org.evojoint.network.BatchKernel;
+import org.evojoint.network.QueryEvaluator;
+import org.evojoint.quaternion.Quaternion;
+import org.evojoint.quaternion.QuaternionArrays;
+import org.evojoint.quaternion.Vec3;
+
+/**
+ * Corrects orientations with a net file's network, as the file says to apply it (its target, input mode and limb
+ * axis), and compares with the exact correction of the file's joint.
+ *
+ * <p>Two paths with the same numbers: {@link #correct(double[][], int, double[][])} and
+ * {@link #compare(double[][], int, CorrectionComparison[])} run many orientations through the batch kernel
+ * ({@link BatchKernel}, tiles of {@value BatchKernel#TILE} patterns, allocating nothing once its buffers have
+ * grown), the way to correct a crowd, an animation track or a whole skeleton per frame; {@link #correct(Quaternion)}
+ * and {@link #compare(Quaternion)} run one through the query evaluator. The two evaluators are bit-identical by
+ * design, and the output is applied by the same code ({@link Metrics#networkCorrected}), so a row corrected in a
+ * batch equals the same orientation corrected alone, bit for bit.
+ *
+ * <p>Orientations must be unit quaternions (normalise them first: the network's correction is applied to
+ * {@code q} as given). Not thread-safe: one corrector per thread; the net file is immutable and may be shared.
+ */
+public final class NetworkCorrector {
+
+    private final NetFile net;
+    private final TargetKind target;
+    private final InputMode mode;
+    private final Vec3 axis;
+    private final double[] params;
+    private final BatchKernel kernel;
+    private final QueryEvaluator query;
+    private final Joint joint;
+    private final double threshold;
+    private final double thresholdDeg;
+    private final double[] o = new double[4];
+    private final double[] s = new double[4];
+    private final double[] corrected = new double[4];
+    private double[][] fed = new double[4][0];
+    private double[][] raw = new double[4][0];
+
+    /** A corrector for {@code net}, classifying with the default threshold ({@link Metrics#DEFAULT_THRESHOLD_DEG}). */
+    public NetworkCorrector(NetFile net) {
+        this(net, Metrics.DEFAULT_THRESHOLD_DEG);
+    }
+
+    /** A corrector that counts a correction turning by more than {@code thresholdDeg} degrees as "invalid". */
+    public NetworkCorrector(NetFile net, double thresholdDeg) {
+        this.net = Objects.requireNonNull(net, "net");
+        if (!(thresholdDeg >= 0 && thresholdDeg <= 180)) {
+            throw new IllegalArgumentException("the threshold must be in [0, 180] degrees, got " + thresholdDeg);
+        }
+        this.target = net.target();
+        this.mode = net.inputMode();
+        this.axis = net.limbAxis();
+        this.params = net.network().parameters();
+        this.kernel = new BatchKernel(net.network().topology());
+        this.query = net.network().newQuery();
+        this.joint = net.joint(); // built and validated once, not per orientation
+        this.thresholdDeg = thresholdDeg;
+        this.threshold = Math.toRadians(thresholdDeg);
+    }
+
+    public NetFile net() {
+        return net;
+    }
+
+    /** The joint of the net file, whose exact correction the comparisons use. */
+    public Joint joint() {
+        return joint;
+    }
+
+    /**
+     * The network-corrected orientations of the first {@code n} unit orientations {@code q[c][i]} (component-major,
+     * {@code c = w, x, y, z}) into {@code corrected[c][i]}, through the batch kernel.
+     *
+     * @param q         orientations; not modified
+     * @param corrected {@code [4][>= n]}; modified (may not alias {@code q})
+     */
+    public void correct(double[][] q, int n, double[][] corrected) {
+        forward(q, n);
+        for (int i = 0; i < n; i++) {
+            apply(q, i);
+            for (int c = 0; c < 4; c++) {
+                corrected[c][i] = this.corrected[c];
+            }
+        }
+    }
+
+    /**
+     * The first {@code n} unit orientations {@code q[c][i]} corrected through the batch kernel and compared with
+     * their exact correction: {@code out[i]} is what {@link #compare(Quaternion)} gives for row {@code i}.
+     */
+    public void compare(double[][] q, int n, CorrectionComparison[] out) {
+        forward(q, n);
+        double[] r = new double[4];
+        for (int i = 0; i < n; i++) {
+            for (int c = 0; c < 4; c++) {
+                r[c] = raw[c][i];
+            }
+            out[i] = comparison(new Quaternion(q[0][i], q[1][i], q[2][i], q[3][i]),
+                    new Quaternion(fed[0][i], fed[1][i], fed[2][i], fed[3][i]), r);
+        }
+    }
+
+    /** One unit orientation corrected by the network, through the query evaluator. */
+    public Quaternion correct(Quaternion q) {
+        mode.netInput(q.w(), q.x(), q.y(), q.z(), axis, s, 0);
+        query.evaluate(s, 0, o, 0);
+        Metrics.unitOrIdentity(o);
+        Metrics.networkCorrected(o, q.w(), q.x(), q.y(), q.z(), s[0], s[1], s[2], s[3], target, corrected);
+        return Quaternion.of(corrected, 0);
+    }
+
+    /** One unit orientation corrected by the network (through the query evaluator) and exactly. */
+    public CorrectionComparison compare(Quaternion q) {
+        mode.netInput(q.w(), q.x(), q.y(), q.z(), axis, s, 0);
+        double[] r = new double[4];
+        query.evaluate(s, 0, r, 0);
+        return comparison(q, Quaternion.of(s, 0), r);
+    }
+
+    /** The network inputs of the first {@code n} orientations into {@code fed}, its raw outputs into {@code raw}. */
+    private void forward(double[][] q, int n) {
+        if (fed[0].length < n) {
+            int cap = Math.max(n, 2 * fed[0].length);
+            fed = new double[4][cap];
+            raw = new double[4][cap];
+        }
+        mode.netInputs(q, n, axis, fed);
+        kernel.forward(params, fed, n, raw);
+    }
+
+    /** Row {@code i} of the last forward pass applied to {@code q}: into {@link #corrected}. */
+    private void apply(double[][] q, int i) {
+        for (int c = 0; c < 4; c++) {
+            o[c] = raw[c][i];
+        }
+        Metrics.unitOrIdentity(o);
+        Metrics.networkCorrected(o, q[0][i], q[1][i], q[2][i], q[3][i], fed[0][i], fed[1][i], fed[2][i], fed[3][i],
+                target, corrected);
+    }
+
+    /** The comparison for the input {@code q}, fed as {@code in}, with raw output {@code r}: one code for both paths. */
+    private CorrectionComparison comparison(Quaternion q, Quaternion in, double[] r) {
+        double[] u = r.clone();
+        Metrics.unitOrIdentity(u);
+        double[] c = new double[4];
+        Metrics.networkCorrected(u, q.w(), q.x(), q.y(), q.z(), in.w(), in.x(), in.y(), in.z(), target, c);
+        Quaternion netCorrected = Quaternion.of(c, 0);
+        Quaternion netCorrection;
+        if (target == TargetKind.CORRECTION) {
+            netCorrection = Quaternion.of(u, 0);
+        } else {
+            double[] k = new double[4];
+            QuaternionArrays.multiply(u[0], u[1], u[2], u[3], in.w(), -in.x(), -in.y(), -in.z(), k, 0);
+            netCorrection = Quaternion.of(k, 0);
+        }
+        Correction e = joint.correct(q);
+        double turn = Metrics.turn(u, in.w(), in.x(), in.y(), in.z(), target);
+        return new CorrectionComparison(q, target, mode, in, Quaternion.of(r, 0), netCorrection, netCorrected, e,
+                Math.toDegrees(Quaternion.geodesicAngle(netCorrected, e.corrected())),
+                netCorrected.rotate(axis).distanceTo(e.corrected().rotate(axis)), Math.toDegrees(turn),
+                thresholdDeg, turn > threshold);
+    }
+}

@@ -1,0 +1,150 @@
+package org.evojoint.dataset;
+
+import org.evojoint.quaternion.QuaternionArrays;
+import org.evojoint.quaternion.Vec3;
+
+/**
+ * What a network is fed for an orientation {@code q} (the net file's {@code io.inputMode}, the configuration's
+ * {@code dataset.inputMode}).
+ *
+ * <p>A joint constraint depends only on where the limb's endpoint {@code u = q a q*} lies, and {@code q}'s swing
+ * {@code s} (the swing-twist decomposition {@code q = s t} about the limb axis {@code a}, {@code t} a twist about
+ * {@code a}, {@code s} taken with {@code w >= 0}) puts the endpoint in the same place. So the correction of
+ * {@code q} is the correction of {@code s}: a network that learnt corrections of swings corrects any orientation
+ * when it is shown the swing. {@link #SWING} does that; {@link #QUATERNION} shows it {@code q} itself, the paper's
+ * raw input, which is only meaningful for orientations like those it was trained on.
+ *
+ * <p>How the output is applied in swing mode (docs/net-format.md): with target {@code correction} the unit
+ * output {@code o} is the correction {@code k} and the corrected orientation is {@code k q}; with target
+ * {@code corrected} the output approximates {@code k s}, so {@code k = o s*} and the corrected orientation is
+ * {@code k q} (which is {@code o} itself, up to sign, when {@code q} is its own swing).
+ */
+public enum InputMode {
+    /** The swing of {@code q} about the limb axis, on the hemisphere {@code w >= 0}; the default for new nets. */
+    SWING("swing"),
+    /** {@code q} unchanged: the paper's input; what a net file without {@code io.inputMode} means. */
+    QUATERNION("quaternion");
+
+    private final String label;
+
+    InputMode(String label) {
+        this.label = label;
+    }
+
+    public String label() {
+        return label;
+    }
+
+    /** The mode of this label, or null. */
+    public static InputMode fromLabel(String label) {
+        for (InputMode m : values()) {
+            if (m.label.equals(label)) {
+                return m;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * Writes the network input for {@code q = (w, x, y, z)} to {@code out[off..off+3]}: {@code q} itself, or its
+     * swing about the unit axis {@code a} ({@link #swing}).
+     */
+    public void netInput(double w, double x, double y, double z, Vec3 a, double[] out, int off) {
+        if (this == SWING) {
+            swing(w, x, y, z, a.x(), a.y(), a.z(), out, off);
+        } else {
+            out[off] = w;
+            out[off + 1] = x;
+            out[off + 2] = y;
+            out[off + 3] = z;
+        }
+    }
+
+    /** The network inputs for the first {@code n} orientations {@code q[c][i]} into {@code out[c][i]}. */
+    public void netInputs(double[][] q, int n, Vec3 a, double[][] out) {
+        double[] s = new double[4];
+        for (int i = 0; i < n; i++) {
+            netInput(q[0][i], q[1][i], q[2][i], q[3][i], a, s, 0);
+            for (int c = 0; c < 4; c++) {
+                out[c][i] = s[c];
+            }
+        }
+    }
+
+    /**
+     * The swing of the unit {@code q} about the unit axis {@code a}, with {@code w >= 0}, exactly as
+     * docs/net-format.md writes it (a re-implementation reproduces it bit for bit):
+     * {@code p = x ax + y ay + z az}; when {@code p == 0}, {@code q} is its own swing ({@code -q} when
+     * {@code w < 0}); otherwise the twist is {@code t = (w, p a) / |(w, p a)|} and the swing {@code s = q t*}
+     * (negated when {@code s.w < 0}). When {@code |(w, p a)|} is 0 (a turn by pi that leaves no twist to
+     * measure) the swing is {@code q}, as for {@code p == 0}.
+     */
+    public static void swing(double w, double x, double y, double z, double ax, double ay, double az,
+                             double[] out, int off) {
+        double p = x * ax + y * ay + z * az;
+        double tw = w, tx = p * ax, ty = p * ay, tz = p * az;
+        double n = Math.sqrt(tw * tw + tx * tx + ty * ty + tz * tz);
+        if (p == 0 || n == 0) {
+            double sign = w < 0 ? -1 : 1;
+            out[off] = sign * w;
+            out[off + 1] = sign * x;
+            out[off + 2] = sign * y;
+            out[off + 3] = sign * z;
+            return;
+        }
+        tw /= n;
+        tx /= n;
+        ty /= n;
+        tz /= n;
+        QuaternionArrays.multiply(w, x, y, z, tw, -tx, -ty, -tz, out, off);
+        if (out[off] < 0) {
+            for (int c = 0; c < 4; c++) {
+                out[off + c] = -out[off + c];
+            }
+        }
+    }
+
+    /**
+     * The patterns this mode trains a network on, from patterns of orientations {@code q} with their targets:
+     * for {@link #QUATERNION} the set itself; for {@link #SWING}, {@code (s, the target of s)} for each
+     * {@code q}'s swing {@code s}. The correction of {@code s} is that of {@code q} (the same endpoint), so a
+     * {@code correction} target stays; a {@code corrected} target {@code T = k q} becomes {@code k s = T q* s},
+     * on {@code s}'s side of the hypersphere. Validity stays. When every {@code q} is its own swing (the
+     * {@code swing} sampler with a principal limb axis) the result equals the input bit for bit.
+     */
+    public PatternSet trainingSet(PatternSet set, TargetKind target, Vec3 a) {
+        if (this == QUATERNION) {
+            return set;
+        }
+        int n = set.size();
+        double[][] q = set.inputs(), tg = set.targets();
+        double[][] in = new double[4][n], out = new double[4][n];
+        boolean[] valid = new boolean[n];
+        double[] s = new double[4], kq = new double[4], ks = new double[4];
+        boolean changed = false;
+        for (int i = 0; i < n; i++) {
+            swing(q[0][i], q[1][i], q[2][i], q[3][i], a.x(), a.y(), a.z(), s, 0);
+            boolean same = s[0] == q[0][i] && s[1] == q[1][i] && s[2] == q[2][i] && s[3] == q[3][i];
+            changed |= !same;
+            for (int c = 0; c < 4; c++) {
+                in[c][i] = s[c];
+            }
+            if (target == TargetKind.CORRECTION || same) {
+                for (int c = 0; c < 4; c++) {
+                    out[c][i] = tg[c][i];
+                }
+            } else {
+                // k = T q*, then k s
+                QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], q[0][i], -q[1][i], -q[2][i],
+                        -q[3][i], kq, 0);
+                QuaternionArrays.multiply(kq[0], kq[1], kq[2], kq[3], s[0], s[1], s[2], s[3], ks, 0);
+                double sign = ks[0] * s[0] + ks[1] * s[1] + ks[2] * s[2] + ks[3] * s[3] < 0 ? -1 : 1;
+                for (int c = 0; c < 4; c++) {
+                    out[c][i] = sign * ks[c];
+                }
+            }
+            valid[i] = set.valid(i);
+        }
+        return changed ? PatternSet.of(in, out, valid) : set;
+    }
+}
