@@ -133,7 +133,8 @@ class CliCorrectBatchTest {
         Path again = CliRun.write(dir, "again.csv", "w,x,y,z,net_w\n1,0,0,0,1\n");
 
         CliRun r1 = CliRun.of("correct", fixture.net(), "--in", offUnit, "--out", out);
-        CliRun r2 = CliRun.of("correct", fixture.net(), "--in", again, "--out", out);
+        Path againOut = dir.resolve("again-out.csv");
+        CliRun r2 = CliRun.of("correct", fixture.net(), "--in", again, "--out", againOut);
         CliRun r3 = CliRun.of("correct", fixture.net(), "--in", dir.resolve("absent.csv"), "--out", out);
         CliRun r4 = CliRun.of("correct", fixture.net(), "--in", track);
         CliRun r5 = CliRun.of("correct", fixture.net(), 1, 0, 0, 0, "--in", track, "--out", out);
@@ -142,7 +143,11 @@ class CliCorrectBatchTest {
         assertThat(r1.exitCode()).isEqualTo(ExitCodes.BAD_INPUT);
         assertThat(r1.err()).isEqualTo("evojoint: " + offUnit + ": line 3: the quaternion is not of unit length (norm"
                 + " 2.0); pass --normalize to normalise it\n");
-        assertThat(r2.err()).contains("already has a column net_w");
+        // a column named as an added one no longer refuses the file: the added columns are prefixed
+        assertThat(r2.exitCode()).as(r2.err()).isZero();
+        assertThat(Files.readAllLines(againOut).get(0)).isEqualTo("w,x,y,z,net_w,correct_"
+                + BatchCorrection.ADDED.replace(",", ",correct_"));
+        assertThat(r2.out()).contains("the added columns are prefixed");
         assertThat(r3.err()).isEqualTo("evojoint: " + dir.resolve("absent.csv") + ": no such file\n");
         assertThat(r4.exitCode()).isEqualTo(ExitCodes.USAGE);
         assertThat(r4.err()).contains("--in needs --out");

@@ -47,7 +47,7 @@ class CliErrorsTest {
                         new Object[] {"dataset", unknownKey, "--out", out}, unknownKey + ": dataset.trian: unknown key"),
                 Arguments.of("impossible balancing", ExitCodes.BAD_INPUT,
                         new Object[] {"dataset", impossible, "--out", out}, "cannot balance the train split"),
-                Arguments.of("output is a directory", ExitCodes.BAD_INPUT, new Object[] {"dataset", good, "--out", dir},
+                Arguments.of("output is a directory", ExitCodes.IO_ERROR, new Object[] {"dataset", good, "--out", dir},
                         "is a directory"),
                 Arguments.of("malformed csv", ExitCodes.BAD_INPUT, new Object[] {"pca", badCsv},
                         badCsv + ": line 2: valid must be 0 or 1"),

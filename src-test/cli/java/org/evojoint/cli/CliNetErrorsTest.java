@@ -58,7 +58,7 @@ class CliNetErrorsTest {
                 Arguments.of("eval: existing output", ExitCodes.OUTPUT_EXISTS,
                         new Object[] {"eval", net, "--data", csv, "--out", exists},
                         exists + " already exists; pass --force to replace it"),
-                Arguments.of("eval: output is a directory", ExitCodes.BAD_INPUT,
+                Arguments.of("eval: output is a directory", ExitCodes.IO_ERROR,
                         new Object[] {"eval", net, "--data", csv, "--out", dir}, "is a directory"),
                 Arguments.of("eval: missing --data", ExitCodes.USAGE, new Object[] {"eval", net}, "--data"),
                 Arguments.of("eval: dataset of another target kind", ExitCodes.BAD_INPUT,

@@ -38,6 +38,30 @@ class OrientationCsvTest {
         assertThat(f.scaled()).isZero();
     }
 
+    /** Blank lines are skipped, before the header too (a leading blank line made the file "empty"). */
+    @Test
+    void blankLinesBeforeTheHeaderAreSkipped() throws Exception {
+        Path p = file("\n  \r\nw,x,y,z\n1,0,0,0\n");
+
+        OrientationCsv f = OrientationCsv.read(p, false);
+
+        assertThat(f.header()).isEqualTo("w,x,y,z");
+        assertThat(f.lines()).containsExactly(4);
+        assertThat(catchThrowableOfType(() -> OrientationCsv.read(file("\n\nw,x\n1,0\n"), false),
+                InputFileException.class)).hasMessageContaining("line 3: the header");
+    }
+
+    /** The norm is computed with scaling: tiny and huge quaternions are neither "zero" nor of infinite norm. */
+    @Test
+    void extremeNormsAreStatedTruly() throws Exception {
+        assertThat(catchThrowableOfType(() -> OrientationCsv.read(file("w,x,y,z\n1e200,1e200,0,0\n"), false),
+                InputFileException.class)).hasMessageContaining("line 2: the quaternion is not of unit length (norm"
+                + " 1.414213562373095E200)");
+        assertThat(catchThrowableOfType(() -> OrientationCsv.read(file("w,x,y,z\n1e-300,0,0,0\n"), false),
+                InputFileException.class)).hasMessageContaining("(norm 1.0E-300)");
+        assertThat(OrientationCsv.read(file("w,x,y,z\n1e-300,0,0,0\n0,1e200,1e200,0\n"), true).scaled()).isEqualTo(2);
+    }
+
     @Test
     void aDatasetFileReadsByItsInputColumns() throws Exception {
         Path p = file("split,in_w,in_x,in_y,in_z,out_w,out_x,out_y,out_z,valid\ntest,0,1,0,0,1,0,0,0,0\n");

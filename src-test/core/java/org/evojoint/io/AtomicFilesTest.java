@@ -69,4 +69,91 @@ class AtomicFilesTest {
 
         assertThat(Files.getPosixFilePermissions(f)).isEqualTo(Files.getPosixFilePermissions(plain));
     }
+
+    @Test
+    void aSymbolicLinkIsWrittenThroughAndStays() throws Exception {
+        Path real = dir.resolve("sub").resolve("real.txt");
+        AtomicFiles.writeString(real, "old");
+        Path link = Files.createSymbolicLink(dir.resolve("link.txt"), Path.of("sub", "real.txt"));
+
+        AtomicFiles.writeString(link, "new");
+
+        assertThat(Files.isSymbolicLink(link)).isTrue();
+        assertThat(Files.readString(real)).isEqualTo("new");
+        assertThat(Files.list(real.getParent())).containsExactly(real);
+    }
+
+    @Test
+    void aDanglingLinkIsRefusedWithTheReason() throws Exception {
+        Path link = Files.createSymbolicLink(dir.resolve("out.csv"), Path.of("nowhere", "x.csv"));
+
+        assertThatThrownBy(() -> AtomicFiles.writeString(link, "x")).isInstanceOf(OutputPathException.class)
+                .hasMessage(link + ": is a symbolic link to nowhere/x.csv, which does not exist; give the file to"
+                        + " write, or remove the link");
+        assertThat(Files.isSymbolicLink(link)).isTrue();
+    }
+
+    @Test
+    void aFifoIsRefusedAndStaysAFifo() throws Exception {
+        Path fifo = dir.resolve("pipe");
+        assumeTrue(new ProcessBuilder("mkfifo", fifo.toString()).start().waitFor() == 0, "mkfifo");
+
+        assertThatThrownBy(() -> AtomicFiles.writeString(fifo, "x")).isInstanceOf(OutputPathException.class)
+                .hasMessage(fifo + ": is a FIFO (named pipe), not a regular file; evojoint writes only regular files");
+
+        assertThat(Files.isRegularFile(fifo)).isFalse();
+        assertThat(Files.exists(fifo)).isTrue();
+        assertThat(listing()).containsExactly(fifo);
+    }
+
+    @Test
+    void aSocketIsRefused() throws Exception {
+        Path sock = dir.resolve("s.sock");
+        try (var ch = java.nio.channels.ServerSocketChannel.open(java.net.StandardProtocolFamily.UNIX)) {
+            ch.bind(java.net.UnixDomainSocketAddress.of(sock));
+
+            assertThatThrownBy(() -> AtomicFiles.writeString(sock, "x")).isInstanceOf(OutputPathException.class)
+                    .hasMessageContaining("is a socket, not a regular file");
+            assertThat(Files.isRegularFile(sock)).isFalse();
+        }
+    }
+
+    /** Checked only: a test that wrote to a device node as root would replace it if the check were broken. */
+    @Test
+    void aDeviceIsRefused() {
+        Path dev = Path.of("/dev/null");
+        assumeTrue(Files.exists(dev), "/dev/null");
+
+        assertThatThrownBy(() -> AtomicFiles.checkWritable(dev)).isInstanceOf(OutputPathException.class)
+                .hasMessage("/dev/null: is a character device, not a regular file; evojoint writes only regular files");
+    }
+
+    @Test
+    void aDirectoryOrAPathBelowAFileIsRefused() throws Exception {
+        Path file = Files.writeString(dir.resolve("f"), "x");
+
+        assertThatThrownBy(() -> AtomicFiles.writeString(dir, "x")).isInstanceOf(OutputPathException.class)
+                .hasMessage(dir + ": is a directory; give a file name");
+        assertThatThrownBy(() -> AtomicFiles.writeString(file.resolve("sub").resolve("g"), "x"))
+                .isInstanceOf(OutputPathException.class)
+                .hasMessage(file.resolve("sub").resolve("g") + ": cannot be created: " + file
+                        + " is a file, not a directory");
+    }
+
+    /** NAME_MAX is 255 bytes; the temporary name of any legal name must fit it (a 244-byte name was refused). */
+    @Test
+    void namesUpToTheLimitAreWritten() throws Exception {
+        for (String name : new String[] {"a".repeat(244), "b".repeat(255), "\u00e9".repeat(127) + "c"}) {
+            assertThat(name.getBytes(java.nio.charset.StandardCharsets.UTF_8).length).isLessThanOrEqualTo(255);
+            Path f = dir.resolve(name);
+
+            AtomicFiles.writeString(f, "x");
+
+            assertThat(Files.readString(f)).isEqualTo("x");
+        }
+        assertThat(AtomicFiles.temporaryName("\u00e9".repeat(200), -1L).getBytes(java.nio.charset.StandardCharsets.UTF_8))
+                .hasSizeLessThanOrEqualTo(255);
+        assertThat(AtomicFiles.temporaryName("out.csv", 35)).isEqualTo(".out.csv.z.tmp");
+        assertThat(AtomicFiles.inProgress()).isEmpty();
+    }
 }

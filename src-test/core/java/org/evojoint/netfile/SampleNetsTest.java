@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.OptionalDouble;
 import java.util.stream.Stream;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -13,9 +14,14 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.DatasetSpec;
+import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.experiment.RunSummary;
+import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.testing.Samples;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -44,15 +50,46 @@ class SampleNetsTest {
         Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
 
         assertThat(net.target()).isEqualTo(config.dataset().target());
+        assertThat(net.inputMode()).isEqualTo(config.dataset().inputMode()).isEqualTo(InputMode.SWING);
         assertThat(net.limbAxis()).isEqualTo(config.limbAxis());
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             JsonNode recorded = provenance.get("metrics").get(s.label());
-            JsonNode now = RunSummary.metrics(Metrics.evaluate(set, net.network().forward(set.inputs(), set.size()),
-                    net.target(), net.limbAxis(), recorded.get("thresholdDeg").asDouble()));
+            JsonNode now = RunSummary.metrics(Metrics.evaluate(net.network(), set, net.target(), net.inputMode(),
+                    net.limbAxis(), recorded.get("thresholdDeg").asDouble()));
             // as text: the recorded numbers were written as shortest round-trip decimals, so equal text is equal bits
             assertThat(now.toString()).as("%s, %s split", file.getFileName(), s.label())
                     .isEqualTo(recorded.toString());
         }
+    }
+
+    /**
+     * Issue 6, section 5: the bundled nets, evolved on pure swings, correct uniformly random rotations (with any
+     * twist about the limb, on both hemispheres) within twice their error on swings, because they are in swing
+     * mode; fed the rotations raw, as version-1 files were, they are tens of degrees off.
+     */
+    @ParameterizedTest
+    @MethodSource("nets")
+    void aSampleNetCorrectsRandomRotationsWithTwistWithinTwiceItsSwingError(Path file) {
+        NetFile net = NetFile.read(file);
+        RunConfig config = ConfigReader.fromJson(net.provenance().get("config"));
+        DatasetSpec d = config.dataset();
+        PatternSet swings = DatasetGenerator.generate(config.joint(), d).test();
+        PatternSet uniform = DatasetGenerator.generate(config.joint(), new DatasetSpec(new SamplerSpec.Uniform(), 1, 0,
+                20_000, HemisphereMode.AS_SAMPLED, d.target(), OptionalDouble.empty(), 6)).test();
+
+        ErrorReport onSwings = Metrics.evaluate(net.network(), swings, net.target(), InputMode.SWING, net.limbAxis(), 1);
+        ErrorReport swingMode = Metrics.evaluate(net.network(), uniform, net.target(), InputMode.SWING,
+                net.limbAxis(), 1);
+        ErrorReport raw = Metrics.evaluate(net.network(), uniform, net.target(), InputMode.QUATERNION,
+                net.limbAxis(), 1);
+
+        System.out.printf(java.util.Locale.ROOT, "%s: mean angular error %.3f deg on swings (test split), %.3f deg on"
+                + " 20000 uniform rotations in swing mode, %.2f deg fed raw; mean endpoint error %.4f, %.4f, %.4f%n",
+                file.getFileName(), onSwings.meanAngularDeg(), swingMode.meanAngularDeg(), raw.meanAngularDeg(),
+                onSwings.meanPythagorean(), swingMode.meanPythagorean(), raw.meanPythagorean());
+        assertThat(swingMode.meanAngularDeg()).isLessThan(2 * onSwings.meanAngularDeg());
+        assertThat(swingMode.meanPythagorean()).isLessThan(2 * onSwings.meanPythagorean());
+        assertThat(raw.meanAngularDeg()).isGreaterThan(10 * onSwings.meanAngularDeg());
     }
 }

@@ -25,6 +25,13 @@ public enum InputMode {
     /** {@code q} unchanged: the paper's input; what a net file without {@code io.inputMode} means. */
     QUATERNION("quaternion");
 
+    /**
+     * A component along the limb axis at most this large is rounding, not twist (a twist of at most 2e-12
+     * radians): the swings the {@code swing} sampler draws for any limb axis have such components, and taking
+     * them as their own swings makes both input modes feed a net the same bits on them.
+     */
+    public static final double NO_TWIST = 1e-12;
+
     private final String label;
 
     InputMode(String label) {
@@ -74,8 +81,8 @@ public enum InputMode {
     /**
      * The swing of the unit {@code q} about the unit axis {@code a}, with {@code w >= 0}, exactly as
      * docs/net-format.md writes it (a re-implementation reproduces it bit for bit):
-     * {@code p = x ax + y ay + z az}; when {@code p == 0}, {@code q} is its own swing ({@code -q} when
-     * {@code w < 0}); otherwise the twist is {@code t = (w, p a) / |(w, p a)|} and the swing {@code s = q t*}
+     * {@code p = x ax + y ay + z az}; when {@code |p| <= }{@value #NO_TWIST}, {@code q} is its own swing
+     * ({@code -q} when {@code w < 0}); otherwise the twist is {@code t = (w, p a) / |(w, p a)|} and the swing {@code s = q t*}
      * (negated when {@code s.w < 0}). When {@code |(w, p a)|} is 0 (a turn by pi that leaves no twist to
      * measure) the swing is {@code q}, as for {@code p == 0}.
      */
@@ -84,7 +91,7 @@ public enum InputMode {
         double p = x * ax + y * ay + z * az;
         double tw = w, tx = p * ax, ty = p * ay, tz = p * az;
         double n = Math.sqrt(tw * tw + tx * tx + ty * ty + tz * tz);
-        if (p == 0 || n == 0) {
+        if (Math.abs(p) <= NO_TWIST || n == 0) {
             double sign = w < 0 ? -1 : 1;
             out[off] = sign * w;
             out[off + 1] = sign * x;
@@ -110,7 +117,7 @@ public enum InputMode {
      * {@code q}'s swing {@code s}. The correction of {@code s} is that of {@code q} (the same endpoint), so a
      * {@code correction} target stays; a {@code corrected} target {@code T = k q} becomes {@code k s = T q* s},
      * on {@code s}'s side of the hypersphere. Validity stays. When every {@code q} is its own swing (the
-     * {@code swing} sampler with a principal limb axis) the result equals the input bit for bit.
+     * {@code swing} sampler's patterns, whatever the limb axis) the result is the input itself.
      */
     public PatternSet trainingSet(PatternSet set, TargetKind target, Vec3 a) {
         if (this == QUATERNION) {
