@@ -14,7 +14,6 @@ import java.util.stream.Stream;
 
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.quaternion.Quaternion;
-import org.evojoint.quaternion.Sampling;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -40,11 +39,18 @@ class CliProcessTest {
         SplittableRandom rnd = new SplittableRandom(11);
         StringBuilder sb = new StringBuilder(ROWS * 90).append("frame,w,x,y,z\n");
         for (int i = 0; i < ROWS; i++) {
-            Quaternion q = Sampling.rotation(rnd);
+            Quaternion q = rotation(rnd);
             sb.append(i).append(',').append(q.w()).append(',').append(q.x()).append(',').append(q.y()).append(',')
                     .append(q.z()).append('\n');
         }
         big = Files.writeString(dir.resolve("big.csv"), sb);
+    }
+
+    /** A uniform random rotation (Shoemake). */
+    private static Quaternion rotation(SplittableRandom rnd) {
+        double u1 = rnd.nextDouble(), a = 2 * Math.PI * rnd.nextDouble(), b = 2 * Math.PI * rnd.nextDouble();
+        double r1 = Math.sqrt(1 - u1), r2 = Math.sqrt(u1);
+        return new Quaternion(r2 * Math.cos(b), r1 * Math.sin(a), r1 * Math.cos(a), r2 * Math.sin(b));
     }
 
     private static ProcessBuilder evojoint(String heap, Object... args) {
