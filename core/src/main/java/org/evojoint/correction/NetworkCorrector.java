@@ -87,11 +87,40 @@ public final class NetworkCorrector {
      */
     public void correct(double[][] q, int n, double[][] corrected) {
         forward(q, n);
-        for (int i = 0; i < n; i++) {
-            apply(q, i);
-            for (int c = 0; c < 4; c++) {
-                corrected[c][i] = this.corrected[c];
+        if (target != TargetKind.CORRECTION) {
+            for (int i = 0; i < n; i++) {
+                apply(q, i);
+                for (int c = 0; c < 4; c++) {
+                    corrected[c][i] = this.corrected[c];
+                }
             }
+            return;
+        }
+        // the common case as one loop over the component arrays: the arithmetic of Metrics.unitOrIdentity and
+        // networkCorrected (o q), operation for operation, so the bits are those of the single path
+        double[] r0 = raw[0], r1 = raw[1], r2 = raw[2], r3 = raw[3];
+        double[] q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+        double[] c0 = corrected[0], c1 = corrected[1], c2 = corrected[2], c3 = corrected[3];
+        for (int i = 0; i < n; i++) {
+            double ow = r0[i], ox = r1[i], oy = r2[i], oz = r3[i];
+            double norm = Math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz);
+            if (norm > 0 && norm < Double.POSITIVE_INFINITY) {
+                double inv = 1 / norm;
+                ow *= inv;
+                ox *= inv;
+                oy *= inv;
+                oz *= inv;
+            } else {
+                ow = 1;
+                ox = 0;
+                oy = 0;
+                oz = 0;
+            }
+            double qw = q0[i], qx = q1[i], qy = q2[i], qz = q3[i];
+            c0[i] = ow * qw - ox * qx - oy * qy - oz * qz;
+            c1[i] = ow * qx + ox * qw + oy * qz - oz * qy;
+            c2[i] = ow * qy - ox * qz + oy * qw + oz * qx;
+            c3[i] = ow * qz + ox * qy - oy * qx + oz * qw;
         }
     }
 
