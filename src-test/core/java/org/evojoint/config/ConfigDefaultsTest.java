@@ -6,6 +6,7 @@ import java.util.OptionalDouble;
 
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.quaternion.Vec3;
@@ -67,10 +68,13 @@ class ConfigDefaultsTest {
         RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
                 + " \"dataset\": {\"sampler\": \"swing-twist\", \"twistRangeDeg\": [-45, 90.5], \"train\": 7,"
                 + " \"validation\": 0, \"test\": 3, \"hemisphere\": \"both\", \"target\": \"corrected\","
-                + " \"invalidShare\": 0.25, \"seed\": -9007199254740993}}");
+                + " \"invalidShare\": 0.25, \"seed\": -9007199254740993, \"inputMode\": \"quaternion\"}}");
 
         assertThat(c.dataset()).isEqualTo(new DatasetSpec(new SamplerSpec.SwingTwist(-45, 90.5), 7, 0, 3,
-                HemisphereMode.BOTH, TargetKind.CORRECTED, OptionalDouble.of(0.25), -9007199254740993L));
+                HemisphereMode.BOTH, TargetKind.CORRECTED, OptionalDouble.of(0.25), -9007199254740993L,
+                InputMode.QUATERNION));
+        assertThat(ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}").dataset()
+                .inputMode()).as("the default for new nets").isEqualTo(InputMode.SWING);
     }
 
     @Test

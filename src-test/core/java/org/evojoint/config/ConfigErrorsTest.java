@@ -99,6 +99,7 @@ class ConfigErrorsTest {
                 Arguments.of(withDataset("\"sampler\": \"random\""), "dataset.sampler", "\"random\""),
                 Arguments.of(withDataset("\"hemisphere\": \"upper\""), "dataset.hemisphere", "\"upper\""),
                 Arguments.of(withDataset("\"target\": \"orientation\""), "dataset.target", "\"orientation\""),
+                Arguments.of(withDataset("\"inputMode\": \"twist\""), "dataset.inputMode", "\"twist\""),
                 // degenerate constraints are reported at the constraint key
                 Arguments.of(withConstraint("\"type\": \"polygon\", \"center\": \"Y\", \"vertices\": [\"X\", \"Z\"]"),
                         "constraint.vertices", "at least 3 vertices"),
