@@ -19,6 +19,7 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.evolution.Evaluation;
@@ -33,6 +34,7 @@ import org.evojoint.genome.GenomeLayout;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
 import org.evojoint.io.Json;
+import org.evojoint.io.OutputPathException;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.netfile.NetFile;
@@ -97,8 +99,9 @@ public final class EvolutionRun implements AutoCloseable {
      */
     public static EvolutionRun create(RunConfig config, Path dir, boolean force) {
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
-            throw new InputFileException(dir, "exists and is not a directory");
+            throw new OutputPathException(dir, "exists and is not a directory; give a directory for the run");
         }
+        AtomicFiles.checkCreatable(dir, dir);
         if (!force && !isEmpty(dir)) { // before the lock file would make it so
             throw new RunDirectory.NotEmptyException(dir + " is not empty; " + ADVICE);
         }
@@ -260,8 +263,9 @@ public final class EvolutionRun implements AutoCloseable {
         JsonNode root = checkpointRoot();
         EvolutionState start = root == null ? null : CheckpointJson.fromJson(root, layout, dir.resolve(CHECKPOINT));
         RunDataset.Loaded d = loaded(root);
-        EvolutionProblem problem = new EvolutionProblem(layout, d.data().train(), d.data().validation(),
-                config.training(), new Fitness(config.evolution().regularizationWeight()));
+        EvolutionProblem problem = new EvolutionProblem(layout, fed(config, d.data().train()),
+                fed(config, d.data().validation()), config.training(),
+                new Fitness(config.evolution().regularizationWeight()));
         GeneticAlgorithm ga = new GeneticAlgorithm(problem, config.evolution());
         ExecutorService pool = Executors.newFixedThreadPool(threads, daemonThreads());
         EvolutionListener saver = new Checkpointing(dir, digest, d.digest(), listener);
@@ -280,7 +284,8 @@ public final class EvolutionRun implements AutoCloseable {
         boolean completed = end.generation() + 1 >= config.evolution().generations();
         EvolutionResult result = result(config, d.data(), end, threads, mutationRate(), layout.length(), completed);
         if (completed) {
-            new NetFile(result.network(), config.dataset().target(), config.limbAxis(), config.constraint(),
+            new NetFile(result.network(), config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
+                    config.constraint(),
                     ResultJson.provenance(config, result)).write(dir.resolve(BEST_NET));
             AtomicFiles.writeString(dir.resolve(SUMMARY), Json.write(ResultJson.summary(result)));
         }
@@ -306,8 +311,13 @@ public final class EvolutionRun implements AutoCloseable {
     }
 
     private static ErrorReport evaluate(RunConfig config, Network net, PatternSet set) {
-        double[][] out = net.forward(set.inputs(), set.size());
-        return Metrics.evaluate(set, out, config.dataset().target(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
+        return Metrics.evaluate(net, set, config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
+                Metrics.DEFAULT_THRESHOLD_DEG);
+    }
+
+    /** The patterns the network is trained and scored on: those of the input mode ({@link InputMode#trainingSet}). */
+    private static PatternSet fed(RunConfig config, PatternSet set) {
+        return config.dataset().inputMode().trainingSet(set, config.dataset().target(), config.limbAxis());
     }
 
     private static ThreadFactory daemonThreads() {

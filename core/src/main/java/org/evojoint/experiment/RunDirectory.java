@@ -7,10 +7,10 @@ import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
-import org.evojoint.io.InputFileException;
+import org.evojoint.io.AtomicFiles;
+import org.evojoint.io.OutputPathException;
 
 /** The overwrite policy of output directories: a non-empty directory is used only when the caller forces it. */
 public final class RunDirectory {
@@ -48,8 +48,7 @@ public final class RunDirectory {
             for (Path p : (Iterable<Path>) s.sorted()::iterator) {
                 String f = p.getFileName().toString();
                 for (String n : names) {
-                    if (f.startsWith("." + n + ".") && TEMPORARY.matcher(f.substring(n.length() + 2)).matches()
-                            && Files.isRegularFile(p, LinkOption.NOFOLLOW_LINKS)) {
+                    if (AtomicFiles.isTemporaryFor(f, n) && Files.isRegularFile(p, LinkOption.NOFOLLOW_LINKS)) {
                         Files.delete(p);
                         removed.add(p);
                         break;
@@ -61,9 +60,6 @@ public final class RunDirectory {
         }
         return removed;
     }
-
-    /** What follows {@code .NAME.} in AtomicFiles' temporary names: an unsigned long in base 36, then .tmp. */
-    private static final Pattern TEMPORARY = Pattern.compile("[0-9a-z]{1,13}\\.tmp");
 
     /**
      * Makes {@code dir} ready: refuses a non-empty one unless {@code force}, in which case the files named in
@@ -77,7 +73,7 @@ public final class RunDirectory {
     static void prepare(Path dir, boolean force, List<String> replaced, String advice, List<String> ignored) {
         try {
             if (Files.exists(dir) && !Files.isDirectory(dir)) {
-                throw new InputFileException(dir, "exists and is not a directory");
+                throw new OutputPathException(dir, "exists and is not a directory; give a directory for the run");
             }
             if (Files.isDirectory(dir)) {
                 boolean empty;
@@ -91,6 +87,7 @@ public final class RunDirectory {
                     Files.deleteIfExists(dir.resolve(f));
                 }
             }
+            AtomicFiles.checkCreatable(dir, dir);
             Files.createDirectories(dir);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot prepare " + dir + ": " + e.getMessage(), e);

@@ -10,6 +10,7 @@ import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
@@ -64,8 +65,9 @@ public final class TrainingRun {
         double[] w0 = init != null ? init.parameters()
                 : WeightInit.initialize(t, tc.weightInit(), tc.initRange(), Rng.stream(seed, 2));
         long t0 = System.nanoTime();
-        TrainingResult r = tc.trainer().train(t, w0, data.train(), tc.maxEpochs(), tc.rprop().initialStep(),
-                listener);
+        InputMode mode = config.dataset().inputMode();
+        PatternSet fed = mode.trainingSet(data.train(), config.dataset().target(), config.limbAxis());
+        TrainingResult r = tc.trainer().train(t, w0, fed, tc.maxEpochs(), tc.rprop().initialStep(), listener);
         if (r.cancelled()) {
             throw new CancellationException("the training was cancelled after " + r.epochs() + " epochs");
         }
@@ -75,14 +77,14 @@ public final class TrainingRun {
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             if (!set.isEmpty()) {
-                metrics.put(s, Metrics.evaluate(set, net.forward(set.inputs(), set.size()), config.dataset().target(),
-                        config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG));
+                metrics.put(s, Metrics.evaluate(net, set, config.dataset().target(), mode, config.limbAxis(),
+                        Metrics.DEFAULT_THRESHOLD_DEG));
             }
         }
         TrainingSummary summary = new TrainingSummary(net, r.epochs(), r.stopped(), r.mse(), t.hiddenCount(),
                 t.linkCount(), seconds, metrics, r.trajectory());
         AtomicFiles.writeString(dir.resolve(EvolutionRun.CONFIG), ConfigWriter.toJsonString(config));
-        new NetFile(net, config.dataset().target(), config.limbAxis(), config.constraint(),
+        new NetFile(net, config.dataset().target(), mode, config.limbAxis(), config.constraint(),
                 ResultJson.provenance(config, seed, summary)).write(dir.resolve(NET));
         double denom = (double) data.train().size() * t.outputCount();
         double[] traj = r.trajectory();
