@@ -38,6 +38,30 @@ class ConfigJsonSyntaxTest {
         }
     }
 
+    @ParameterizedTest(name = "{0}")
+    @CsvSource(delimiter = '|', value = {
+        "NaN             | {\"constraint\": {\"type\": \"cone\", \"radiusDeg\": NaN}}             | constraint.radiusDeg is NaN",
+        "Infinity        | {\"training\": {\"maxStep\": Infinity}}                                  | training.maxStep is Infinity",
+        "-Infinity       | {\"training\": {\"stopError\": -Infinity}}                               | training.stopError is -Infinity",
+        "in an array     | {\"limb\": {\"axis\": [0, NaN, 1]}}                                     | limb.axis[1] is NaN",
+        "at the top      | {\"name\": NaN}                                                          | name is NaN"})
+    void nanAndInfinitySayJsonHasNoneAndNameTheKey(String what, String json, String fragment) {
+        ConfigException e = catchThrowableOfType(ConfigException.class, () -> ConfigReader.parse(json));
+
+        assertThat(e.getMessage()).startsWith("malformed JSON at line 1, column ")
+                .contains("JSON has no NaN or Infinity", fragment)
+                .doesNotContain("enable", "JsonReadFeature", "ALLOW_NON_NUMERIC", "\n");
+    }
+
+    @Test
+    void hugeNumberThatOverflowsIsNotFinite() {
+        ConfigException e = catchThrowableOfType(ConfigException.class,
+                () -> ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 1e400}}"));
+
+        assertThat(e.key()).isEqualTo("constraint.radiusDeg");
+        assertThat(e.getMessage()).contains("must be a finite number");
+    }
+
     @Test
     void duplicateKeyMessageNamesTheKey() {
         ConfigException e = catchThrowableOfType(ConfigException.class,

@@ -103,14 +103,14 @@ class ConfigRoundTripProperties {
                 .use(Arbitraries.integers().between(1, 10_000_000)).in((a, v) -> { a[4] = v; return a; })
                 .use(Arbitraries.oneOf(fullDoubles(0, 10), Arbitraries.of(0.0, 1e300))).in((a, v) -> { a[5] = v; return a; })
                 .use(Arbitraries.of(StopMeasure.class)).in((a, v) -> { a[6] = v; return a; })
-                .use(Arbitraries.of(WeightInit.UNIFORM, WeightInit.FAN_IN)).in((a, v) -> { a[7] = v; return a; })
+                .use(Arbitraries.of(WeightInit.class)).in((a, v) -> { a[7] = v; return a; })
                 .use(Combinators.combine(fullDoubles(0, 1000), Arbitraries.integers().between(0, 1000))
                         .as((r, h) -> new Object[] {r, h})).in((a, v) -> { a[8] = v; return a; })
                 .build(a -> {
                     double[] st = (double[]) a[3];
                     Object[] rh = (Object[]) a[8];
                     return new TrainingConfig(new RpropSettings((RpropVariant) a[0], (double) a[1], (double) a[2],
-                            st[1], st[0], st[2]), (int) a[4], (double) a[5], (StopMeasure) a[6], (String) a[7],
+                            st[1], st[0], st[2]), (int) a[4], (double) a[5], (StopMeasure) a[6], (WeightInit) a[7],
                             (double) rh[0], (int) rh[1]);
                 });
     }
@@ -121,7 +121,7 @@ class ConfigRoundTripProperties {
                 .use(Arbitraries.integers().between(1, 1_000_000)).in((b, v) -> { b.generations = v; return b; })
                 .use(Arbitraries.integers().between(2, 100_000)).in((b, v) -> { b.population = v; return b; })
                 .use(Arbitraries.integers().between(0, 1000)).in((b, v) -> { b.maxHidden = v; return b; })
-                .use(Arbitraries.of(EvolutionConfig.CONNECTIVITIES)).in((b, v) -> { b.connectivity = v; return b; })
+                .use(Arbitraries.of(Connectivity.class)).in((b, v) -> { b.connectivity = v; return b; })
                 .use(Arbitraries.doubles().between(0, 1)).in((b, v) -> {
                     b.hiddenLayers = (int) Math.floor(v * Math.max(1, b.maxHidden));
                     return b;
@@ -150,7 +150,8 @@ class ConfigRoundTripProperties {
                     b.winProbability = v.get(3) == 0 ? 1 : v.get(3);
                     return b;
                 })
-                .use(Arbitraries.oneOf(Arbitraries.just(Double.NaN), unit)).in((b, v) -> { b.mutationRate = v; return b; })
+                .use(Arbitraries.oneOf(Arbitraries.just(OptionalDouble.empty()), unit.map(OptionalDouble::of)))
+                .in((b, v) -> { b.mutationRate = v; return b; })
                 // population is set above: tournament size in [1, population], elitism in [0, population - 1]
                 .use(fullDoubles(0, 1).list().ofSize(3)).in((b, v) -> {
                     b.tournamentSize = 1 + (int) (v.get(0) * b.population);
@@ -213,9 +214,9 @@ class ConfigRoundTripProperties {
                 fullDoubles(0, 1).map(OptionalDouble::of), Arbitraries.of(0.0, 1.0).map(OptionalDouble::of));
         return Builders.withBuilder(() -> new Object[8])
                 .use(samplers).in((a, v) -> { a[0] = v; return a; })
-                .use(Arbitraries.integers().between(1, ConfigReader.MAX_SPLIT)).in((a, v) -> { a[1] = v; return a; })
-                .use(Arbitraries.integers().between(0, ConfigReader.MAX_SPLIT)).in((a, v) -> { a[2] = v; return a; })
-                .use(Arbitraries.integers().between(0, ConfigReader.MAX_SPLIT)).in((a, v) -> { a[3] = v; return a; })
+                .use(Arbitraries.integers().between(1, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[1] = v; return a; })
+                .use(Arbitraries.integers().between(0, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[2] = v; return a; })
+                .use(Arbitraries.integers().between(0, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[3] = v; return a; })
                 .use(Arbitraries.of(HemisphereMode.class)).in((a, v) -> { a[4] = v; return a; })
                 .use(Arbitraries.of(TargetKind.class)).in((a, v) -> { a[5] = v; return a; })
                 .use(shares).in((a, v) -> { a[6] = v; return a; })

@@ -68,7 +68,7 @@ class ConfigSamplesTest {
         assertThat(c.limbAxis()).isEqualTo(base.limbAxis());
         assertThat(c.dataset()).isEqualTo(base.dataset());
         assertThat(c.evolution().hiddenLayers()).isEqualTo(3);
-        assertThat(c.evolution().withSeed(0)).isNotEqualTo(base.evolution().withSeed(0));
+        assertThat(c.evolution().toBuilder().seed(0).build()).isNotEqualTo(base.evolution().toBuilder().seed(0).build());
         assertThat(base.evolution().hiddenLayers()).isZero();
     }
 }

@@ -31,14 +31,14 @@ class EvolutionConfigDefaultsTest {
         assertThat(e.evolveTemplates()).isFalse();
         assertThat(e.hiddenActivation()).isEqualTo(Activation.LOGISTIC);
         assertThat(e.outputActivation()).isEqualTo(Activation.IDENTITY);
-        assertThat(e.connectivity()).isEqualTo("gmlp");
+        assertThat(e.connectivity()).isEqualTo(Connectivity.GMLP);
         assertThat(e.hiddenLayers()).as("undivided: every hidden node may feed every later one").isZero();
         // binary tournament, two-point crossover, bit flips, no elitism (as in the paper)
         assertThat(e.tournamentSize()).isEqualTo(2);
         assertThat(e.winProbability()).isEqualTo(1.0);
         assertThat(e.elitism()).isZero();
         assertThat(e.lamarckian()).isFalse();
-        assertThat(e.mutationRate()).as("1 / genome length").isNaN();
+        assertThat(e.mutationRate()).as("1 / genome length").isEmpty();
         assertThat(e.activations()).containsExactly(Activation.LOGISTIC, Activation.TANH, Activation.IDENTITY);
         assertThat(e.minEpochs()).isEqualTo(1);
         assertThat(e.epochBits()).isEqualTo(9);
@@ -83,7 +83,7 @@ class EvolutionConfigDefaultsTest {
         assertThat(List.of(e.population(), e.tournamentSize(), e.elitism(), e.minEpochs())).containsExactly(8, 8, 7, 30);
         assertThat(e.winProbability()).isEqualTo(0.75);
         assertThat(e.activations()).containsExactly(Activation.TANH, Activation.LOGISTIC);
-        assertThat(e.mutationRate()).isEqualTo(0.02);
+        assertThat(e.mutationRate()).hasValue(0.02);
         assertThat(e.layered()).isTrue();
         assertThat(e.seed()).isEqualTo(-3);
         assertThat(c.training().rprop().variant()).isEqualTo(RpropVariant.RPROP_MINUS);

@@ -81,6 +81,28 @@ class DatasetCsvErrorsTest {
     }
 
     @Test
+    void leadingBlankLinesAreSkippedLikeEveryOtherBlankLine() throws Exception {
+        Path f = dir.resolve("blank-first.csv");
+        Files.writeString(f, "\n  \n" + DatasetCsv.HEADER + "\n" + GOOD + "\n", StandardCharsets.UTF_8);
+
+        assertThat(DatasetCsv.read(f).train().size()).isEqualTo(1);
+    }
+
+    @Test
+    void headerAfterBlankLinesIsCheckedAtItsOwnLine() throws Exception {
+        InputFileException e = readFails("\n\nsplit,w,x\n" + GOOD + "\n");
+
+        assertThat(e.getMessage()).contains("line 3: unexpected header \"split,w,x\"");
+    }
+
+    @Test
+    void onlyBlankLinesIsEmpty() throws Exception {
+        InputFileException e = readFails("\n \n\n");
+
+        assertThat(e.getMessage()).contains("empty").contains(DatasetCsv.HEADER);
+    }
+
+    @Test
     void emptyFile() throws Exception {
         InputFileException e = readFails("");
 

@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.evojoint.config.Connectivity;
 import org.evojoint.config.EvolutionConfig;
 import org.evojoint.config.TrainingConfig;
 import org.evojoint.network.Activation;
@@ -182,7 +183,7 @@ class DecoderProperties {
     Arbitrary<GenomeLayout> layouts() {
         Arbitrary<List<Activation>> templates = Arbitraries.of(Activation.class).list().uniqueElements()
                 .ofMinSize(1).ofMaxSize(3);
-        return Combinators.combine(Arbitraries.integers().between(0, 8), Arbitraries.of("gmlp", "layered"),
+        return Combinators.combine(Arbitraries.integers().between(0, 8), Arbitraries.of(Connectivity.class),
                 Arbitraries.of(true, false).list().ofSize(6), templates, Arbitraries.integers().between(1, 10),
                 Arbitraries.integers().between(0, 500), Arbitraries.of(Activation.class),
                 Arbitraries.of(Activation.class))

@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.util.List;
 
+import org.evojoint.config.Connectivity;
 import org.evojoint.config.EvolutionConfig;
 import org.evojoint.config.TrainingConfig;
 import org.evojoint.network.Activation;
@@ -24,7 +25,7 @@ class GenomeLayoutTest {
         // 20 one-bit hidden markers; a 9-bit epoch gene
         assertThat(layout(EvolutionConfig.DEFAULT).length()).isEqualTo(9 + 372 + 20);
         EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.connectivity = "layered";
+        e.connectivity = Connectivity.LAYERED;
         // layered: 4 x 20 input-hidden + 20 x 4 hidden-output
         assertThat(layout(e.build()).length()).isEqualTo(9 + 160 + 20);
     }
@@ -34,7 +35,7 @@ class GenomeLayoutTest {
         EvolutionConfigs e = allOn(20, ALL);
         // 9 epoch + 8 step + 3 x 6 gains + 372 links + 20 hidden x 2 bits (4 values: marker + 3) + 4 outputs x 2
         assertThat(layout(e.build()).length()).isEqualTo(9 + 8 + 18 + 372 + 40 + 8);
-        e.connectivity = "layered";
+        e.connectivity = Connectivity.LAYERED;
         assertThat(layout(e.build()).length()).isEqualTo(9 + 8 + 18 + 160 + 40 + 8);
         e.activations = List.of(Activation.TANH, Activation.IDENTITY);
         // 2 templates: hidden 2 bits (3 values), outputs 1 bit, 12 gain bits
@@ -47,7 +48,7 @@ class GenomeLayoutTest {
     @Test
     void genomeLengthEqualsAHandCountForEverySwitchCombination() {
         for (int h : new int[] {0, 1, 3, 7}) {
-            for (String conn : EvolutionConfig.CONNECTIVITIES) {
+            for (Connectivity conn : Connectivity.values()) {
                 for (int k = 1; k <= 3; k++) {
                     for (int mask = 0; mask < 64; mask++) {
                         EvolutionConfigs e = EvolutionConfigs.defaults();
@@ -74,7 +75,7 @@ class GenomeLayoutTest {
     private static int handCount(EvolutionConfigs e) {
         int h = e.maxHidden, k = e.activations.size(), n = 4 + h + 4;
         int links;
-        if (e.connectivity.equals("layered")) {
+        if (e.connectivity == Connectivity.LAYERED) {
             links = h == 0 ? 4 * 4 : 4 * h + h * 4;
         } else {
             links = 0;
@@ -288,7 +289,7 @@ class GenomeLayoutTest {
     @Test
     void fullyConnectedLayeredGenomeHasOnlyAdjacentLayerLinks() {
         EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.connectivity = "layered";
+        e.connectivity = Connectivity.LAYERED;
         GenomeLayout l = layout(e.build());
 
         Topology t = Decoder.decode(l, l.random(Rng.seeded(4), 1.0)).topology();
@@ -304,7 +305,7 @@ class GenomeLayoutTest {
     @Test
     void hiddenLayersDivideTheHiddenNodesAndBoundTheDepth() {
         for (int h : new int[] {1, 3, 7, 20}) {
-            for (String conn : EvolutionConfig.CONNECTIVITIES) {
+            for (Connectivity conn : Connectivity.values()) {
                 for (int layers = 1; layers <= Math.min(h, 5); layers++) {
                     EvolutionConfigs e = EvolutionConfigs.defaults();
                     e.maxHidden = h;
@@ -321,7 +322,7 @@ class GenomeLayoutTest {
                     int links = 0;
                     for (int a = 0; a < size.length; a++) {
                         for (int b = a + 1; b < size.length; b++) {
-                            links += conn.equals("layered") && b != a + 1 ? 0 : size[a] * size[b];
+                            links += conn == Connectivity.LAYERED && b != a + 1 ? 0 : size[a] * size[b];
                         }
                     }
                     String what = h + " hidden, " + conn + ", " + layers + " layers";
@@ -346,9 +347,9 @@ class GenomeLayoutTest {
         Topology t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
         // every hidden node feeds the next: 20 hidden levels, then outputs feeding outputs
         assertThat(depth(t)).isEqualTo(20 + 4);
-        e.connectivity = "layered";
+        e.connectivity = Connectivity.LAYERED;
         assertThat(e.build().effectiveHiddenLayers()).isEqualTo(1);
-        e.connectivity = "gmlp";
+        e.connectivity = Connectivity.GMLP;
         e.hiddenLayers = 20;
         t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
         assertThat(depth(t)).as("20 layers of one node, no output-to-output links").isEqualTo(21);
@@ -370,7 +371,7 @@ class GenomeLayoutTest {
 
     @Test
     void densityZeroGivesNoHiddenNodes() {
-        for (String conn : EvolutionConfig.CONNECTIVITIES) {
+        for (Connectivity conn : Connectivity.values()) {
             EvolutionConfigs e = EvolutionConfigs.defaults();
             e.connectivity = conn;
             GenomeLayout l = layout(e.build());

@@ -1,22 +1,28 @@
 package org.evojoint.testing;
 
 import java.util.List;
+import java.util.OptionalDouble;
 
+import org.evojoint.config.Connectivity;
 import org.evojoint.config.EvolutionConfig;
 import org.evojoint.network.Activation;
 
-/** A builder for {@link EvolutionConfig}s that starts from the defaults (the record has 25 components). */
+/**
+ * Mutable fields for {@link EvolutionConfig}s, starting from the defaults, for tests that change several keys in
+ * loops ({@link EvolutionConfig.Builder} is the fluent equivalent).
+ */
 public final class EvolutionConfigs {
 
     public int generations, population, maxHidden;
-    public String connectivity;
+    public Connectivity connectivity;
     public int hiddenLayers;
     public boolean evolveLinks, evolveHidden, evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates;
     public List<Activation> activations;
     public Activation hiddenActivation, outputActivation;
     public double regularizationWeight;
     public int tournamentSize;
-    public double winProbability, crossoverRate, mutationRate;
+    public double winProbability, crossoverRate;
+    public OptionalDouble mutationRate;
     public int elitism;
     public boolean lamarckian;
     public double initialDensity;

@@ -11,8 +11,12 @@ public final class Cli {
     }
 
     public static CommandLine create(PrintWriter out, PrintWriter err) {
+        return configure(new CommandLine(new EvojointCommand()), out, err);
+    }
+
+    /** {@code cmd} with the writers, the error handling and the usage settings of evojoint. */
+    static CommandLine configure(CommandLine cmd, PrintWriter out, PrintWriter err) {
         ErrorHandler handler = new ErrorHandler();
-        CommandLine cmd = new CommandLine(new EvojointCommand());
         cmd.setOut(out);
         cmd.setErr(err);
         cmd.setExecutionExceptionHandler(handler);
@@ -23,9 +27,23 @@ public final class Cli {
     }
 
     public static int run(PrintWriter out, PrintWriter err, String... args) {
-        int code = create(out, err).execute(args);
-        out.flush();
-        err.flush();
+        return run(create(out, err), args);
+    }
+
+    /**
+     * Runs {@code cmd}. picocli hands exceptions to the {@link ErrorHandler} but lets errors through, so an
+     * {@link OutOfMemoryError} of the command's own thread is caught here.
+     */
+    static int run(CommandLine cmd, String... args) {
+        int code;
+        try {
+            code = cmd.execute(args);
+        } catch (OutOfMemoryError e) {
+            cmd.getErr().println("evojoint: " + ErrorHandler.outOfMemoryMessage());
+            code = ExitCodes.OUT_OF_MEMORY;
+        }
+        cmd.getOut().flush();
+        cmd.getErr().flush();
         return code;
     }
 }

@@ -2,15 +2,18 @@ package org.evojoint.cli;
 
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.util.Locale;
 
 import org.evojoint.config.ConfigException;
-import org.evojoint.io.InputFileException;
+import org.evojoint.io.InputException;
 
 import picocli.CommandLine;
 
 /**
- * Maps every failure to one line on stderr and an exit code from {@link ExitCodes}. Stack traces are shown
- * only when the environment variable {@code EVOJOINT_DEBUG} is set.
+ * Maps every failure to one line on stderr and an exit code from {@link ExitCodes}. Only the project's own input
+ * exceptions ({@link InputException}: configuration, input files, constraints, ...) are bad input; anything else
+ * that escapes is a bug and says so, with a hint to {@code --debug}, so that a bug is never disguised as bad
+ * input. Stack traces are shown only with {@code --debug} or the environment variable {@code EVOJOINT_DEBUG}.
  */
 final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, CommandLine.IParameterExceptionHandler {
 
@@ -19,27 +22,27 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, Comm
         PrintWriter err = cmd.getErr();
         int code;
         String message;
-        if (ex instanceof CliException) {
+        if (outOfMemory(ex)) {
+            code = ExitCodes.OUT_OF_MEMORY;
+            message = outOfMemoryMessage();
+        } else if (ex instanceof CliException) {
             code = ((CliException) ex).exitCode();
             message = ex.getMessage();
         } else if (ex instanceof ConfigException) {
             code = ExitCodes.BAD_INPUT;
             message = configFile(parseResult) + ex.getMessage();
-        } else if (ex instanceof InputFileException) {
+        } else if (ex instanceof InputException) {
             code = ExitCodes.BAD_INPUT;
             message = ex.getMessage();
         } else if (ex instanceof UncheckedIOException) {
             code = ExitCodes.IO_ERROR;
             message = ex.getMessage();
-        } else if (ex instanceof IllegalArgumentException) {
-            code = ExitCodes.BAD_INPUT;
-            message = ex.getMessage();
         } else {
             code = ExitCodes.INTERNAL_ERROR;
-            message = "internal error: " + ex + " (set EVOJOINT_DEBUG=1 for details)";
+            message = internalErrorMessage(ex);
         }
         err.println("evojoint: " + oneLine(message));
-        if (System.getenv("EVOJOINT_DEBUG") != null) {
+        if (debug(parseResult)) {
             ex.printStackTrace(err);
         }
         err.flush();
@@ -60,6 +63,48 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, Comm
         err.println(name + ": " + oneLine(message) + " (see '" + name + " --help')");
         err.flush();
         return ExitCodes.USAGE;
+    }
+
+    /** "internal error: the exception in one line (run with --debug for the stack trace)". */
+    static String internalErrorMessage(Throwable ex) {
+        return "internal error: " + oneLine(ex.toString()) + " (run with --debug for the stack trace)";
+    }
+
+    /** Whether {@code t} or one of its causes is an {@link OutOfMemoryError} (a worker's arrives wrapped). */
+    static boolean outOfMemory(Throwable t) {
+        for (int depth = 0; t != null && depth < 20; t = t.getCause(), depth++) {
+            if (t instanceof OutOfMemoryError) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** "out of memory (the JVM has 2.0 GB); give it more with EVOJOINT_JAVA_OPTS=-Xmx4g". */
+    static String outOfMemoryMessage() {
+        return "out of memory (the JVM has " + heap(Runtime.getRuntime().maxMemory())
+                + "); give it more with EVOJOINT_JAVA_OPTS=-Xmx4g";
+    }
+
+    private static String heap(long bytes) {
+        if (bytes == Long.MAX_VALUE) {
+            return "no set limit";
+        }
+        double mb = bytes / (1024.0 * 1024);
+        return mb >= 1024 ? String.format(Locale.ROOT, "%.1f GB", mb / 1024) : String.format(Locale.ROOT, "%.0f MB", mb);
+    }
+
+    /** {@code --debug} given at any level of the command line, or {@code EVOJOINT_DEBUG} set. */
+    static boolean debug(CommandLine.ParseResult parseResult) {
+        if (System.getenv("EVOJOINT_DEBUG") != null) {
+            return true;
+        }
+        for (CommandLine.ParseResult p = parseResult; p != null; p = p.hasSubcommand() ? p.subcommand() : null) {
+            if (p.hasMatchedOption("--debug")) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Configuration messages name a key; say which file it is in. */

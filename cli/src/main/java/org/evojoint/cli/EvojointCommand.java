@@ -14,16 +14,22 @@ import picocli.CommandLine.Command;
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {
             "0:success",
-            "1:internal error (a bug; set EVOJOINT_DEBUG=1 for a stack trace)",
+            "1:internal error (a bug; run with --debug for the stack trace)",
             "2:bad command line",
             "3:unusable input (configuration, dataset or network file)",
             "4:file-system error",
             "5:output exists (use --force)",
+            "6:out of memory (give the JVM more with EVOJOINT_JAVA_OPTS=-Xmx4g)",
             "130:interrupted"})
 final class EvojointCommand implements Runnable {
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
+
+    /** Read by {@link ErrorHandler} from the parse result, at whichever level it was given. */
+    @CommandLine.Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT,
+            description = "On an internal error, print the stack trace (as EVOJOINT_DEBUG=1 does).")
+    boolean debug;
 
     @Override
     public void run() {

@@ -48,13 +48,13 @@ final class EvolveCommand implements Callable<Integer> {
     public Integer call() {
         RunConfig rc = ConfigReader.read(config);
         if (seed != null) {
-            rc = rc.withEvolution(rc.evolution().withSeed(seed));
+            rc = rc.toBuilder().evolution(e -> e.seed(seed)).build();
         }
         if (generations != null) {
             if (generations < 1) {
                 throw new CliException(ExitCodes.USAGE, "--generations must be at least 1, got " + generations);
             }
-            rc = rc.withEvolution(rc.evolution().withGenerations(generations));
+            rc = rc.toBuilder().evolution(e -> e.generations(generations)).build();
         }
         options.threads();
         return EvolutionCommands.execute(spec, EvolutionCommands.create(rc, out, force), options, json);

@@ -15,6 +15,8 @@ public final class ExitCodes {
     public static final int IO_ERROR = 4;
     /** The output exists and {@code --force} was not given. */
     public static final int OUTPUT_EXISTS = 5;
+    /** The JVM ran out of memory ({@code EVOJOINT_JAVA_OPTS=-Xmx...} gives it more). */
+    public static final int OUT_OF_MEMORY = 6;
     /** Interrupted (Ctrl-C); work done so far is kept where the command supports resuming. */
     public static final int INTERRUPTED = 130;
 

@@ -8,27 +8,29 @@ import java.util.OptionalDouble;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 
-import org.evojoint.constraint.InvalidConstraintException;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.io.InvalidValueException;
 import org.evojoint.io.Json;
+import org.evojoint.io.JsonObjectReader;
 import org.evojoint.network.Activation;
+import org.evojoint.quaternion.Vec3;
 import org.evojoint.training.RpropSettings;
 import org.evojoint.training.RpropVariant;
 import org.evojoint.training.StopMeasure;
 import org.evojoint.training.WeightInit;
-import org.evojoint.quaternion.Vec3;
 
 /**
  * Reads run configurations strictly: unknown keys, wrong types and out-of-range values are
- * {@link ConfigException}s naming the key; a degenerate constraint is reported at the constraint key.
+ * {@link ConfigException}s naming the key. The reader checks types and fills in defaults; the ranges are the
+ * configuration values' own rules (their constructors), so a value built in code is checked as one read here.
  */
 public final class ConfigReader {
 
-    /** Largest split size accepted (patterns), to catch typos before they exhaust memory. */
-    public static final int MAX_SPLIT = 10_000_000;
+    /** Largest split size accepted (patterns). */
+    public static final int MAX_SPLIT = DatasetSpec.MAX_SPLIT;
 
     private ConfigReader() {
     }
@@ -49,153 +51,201 @@ public final class ConfigReader {
     }
 
     public static RunConfig fromJson(JsonNode root) {
-        Section top = Section.root(root);
+        try {
+            return runConfig(JsonObjectReader.root(root, "the configuration must be a JSON object"));
+        } catch (InvalidValueException e) {
+            throw ConfigException.of(e);
+        }
+    }
+
+    private static RunConfig runConfig(JsonObjectReader top) {
         String name = top.string("name", "");
         String description = top.string("description", "");
-        Section limb = top.section("limb");
-        Vec3 axis = limb.direction("axis", Vec3.Y);
+        JsonObjectReader limb = top.object("limb");
+        Vec3 axis = direction(limb, "axis", Vec3.Y);
         limb.finish();
-        if (!top.has("constraint")) {
-            throw new ConfigException("constraint", "is required");
-        }
-        ConstraintConfig constraint = constraint(top.section("constraint"), axis);
-        DatasetSpec dataset = dataset(top.section("dataset"));
-        TrainingConfig training = training(top.section("training"));
-        EvolutionConfig evolution = evolution(top.section("evolution"), training);
+        ConstraintConfig constraint = constraint(top.requiredObject("constraint"), axis);
+        DatasetSpec dataset = dataset(top.object("dataset"));
+        TrainingConfig training = training(top.object("training"));
+        EvolutionConfig evolution = evolution(top.object("evolution"), training);
         top.finish();
         return new RunConfig(name, description, axis, constraint, dataset, evolution, training);
     }
 
-    private static ConstraintConfig constraint(Section s, Vec3 limbAxis) {
-        String type = s.choice("type", null, List.of("cone", "polygon"));
-        if (type == null) {
-            throw new ConfigException(s.path("type"), "is required (\"cone\" or \"polygon\")");
-        }
+    private static ConstraintConfig constraint(JsonObjectReader s, Vec3 limbAxis) {
+        ConstraintConfig.Shape shape = s.requiredChoice("type", ConstraintConfig.Shape.class);
         ConstraintConfig c;
-        if (type.equals("cone")) {
-            Vec3 center = s.direction("center", limbAxis);
-            double r = s.requiredNumber("radiusDeg", 0, 180, false, false);
+        if (shape == ConstraintConfig.Shape.CONE) {
+            Vec3 center = direction(s, "center", limbAxis);
+            double r = s.requiredNumber("radiusDeg");
+            s.finish();
             c = new ConstraintConfig.Cone(center, r);
         } else {
-            Vec3 center = s.requiredDirection("center");
-            List<Vec3> vertices = s.requiredDirections("vertices");
+            Vec3 center = requiredDirection(s, "center");
+            List<Vec3> vertices = directions(s, "vertices");
+            s.finish();
             c = new ConstraintConfig.Polygon(center, vertices);
-        }
-        s.finish();
-        try {
-            c.build();
-        } catch (InvalidConstraintException e) {
-            throw new ConfigException(s.path(type.equals("cone") ? "radiusDeg" : "vertices"), e.getMessage());
         }
         return c;
     }
 
-    private static TrainingConfig training(Section s) {
+    private static TrainingConfig training(JsonObjectReader s) {
         TrainingConfig d = TrainingConfig.DEFAULT;
         RpropSettings r = d.rprop();
-        RpropVariant variant = RpropVariant.fromLabel(s.choice("algorithm", r.variant().label(),
-                List.of("rprop+", "rprop-", "irprop+", "irprop-")));
-        double etaPlus = s.number("etaPlus", r.etaPlus(), 1, 100);
-        if (etaPlus == 1) {
-            throw new ConfigException(s.path("etaPlus"), "must be greater than 1");
-        }
-        double etaMinus = s.number("etaMinus", r.etaMinus(), 0, 1);
-        if (etaMinus == 0 || etaMinus == 1) {
-            throw new ConfigException(s.path("etaMinus"), "must be strictly between 0 and 1");
-        }
-        double initialStep = s.number("initialStep", r.initialStep(), 1e-12, 1e6);
-        double minStep = s.number("minStep", r.minStep(), 1e-300, 1e6);
-        double maxStep = s.number("maxStep", r.maxStep(), 1e-12, 1e6);
-        if (minStep > initialStep) {
-            throw new ConfigException(s.path("minStep"), "must not exceed training.initialStep (" + initialStep + ")");
-        }
-        if (maxStep < initialStep) {
-            throw new ConfigException(s.path("maxStep"), "must not be below training.initialStep (" + initialStep + ")");
-        }
-        int maxEpochs = (int) s.integer("maxEpochs", d.maxEpochs(), 1, 10_000_000);
-        double stopError = s.number("stopError", d.stopError(), 0, 1e300);
-        StopMeasure measure = StopMeasure.fromLabel(s.choice("stopMeasure", d.stopMeasure().label(),
-                List.of("sse", "sse-per-pattern", "mse")));
-        String init = s.choice("weightInit", d.weightInit(), List.of(WeightInit.UNIFORM, WeightInit.FAN_IN));
-        double range = s.number("initRange", d.initRange(), 0, 1e3);
-        int hidden = (int) s.integer("hidden", d.hidden(), 0, 1000);
+        RpropVariant variant = s.choice("algorithm", r.variant(), RpropVariant.class);
+        double etaPlus = s.number("etaPlus", r.etaPlus());
+        double etaMinus = s.number("etaMinus", r.etaMinus());
+        double initialStep = s.number("initialStep", r.initialStep());
+        double minStep = s.number("minStep", r.minStep());
+        double maxStep = s.number("maxStep", r.maxStep());
+        RpropSettings rprop = new RpropSettings(variant, etaPlus, etaMinus, initialStep, minStep, maxStep);
+        int maxEpochs = s.int32("maxEpochs", d.maxEpochs());
+        double stopError = s.number("stopError", d.stopError());
+        StopMeasure measure = s.choice("stopMeasure", d.stopMeasure(), StopMeasure.class);
+        WeightInit init = s.choice("weightInit", d.weightInit(), WeightInit.class);
+        double range = s.number("initRange", d.initRange());
+        int hidden = s.int32("hidden", d.hidden());
         s.finish();
-        return new TrainingConfig(new RpropSettings(variant, etaPlus, etaMinus, initialStep, minStep, maxStep),
-                maxEpochs, stopError, measure, init, range, hidden);
+        return new TrainingConfig(rprop, maxEpochs, stopError, measure, init, range, hidden);
     }
 
-    private static EvolutionConfig evolution(Section s, TrainingConfig training) {
+    private static EvolutionConfig evolution(JsonObjectReader s, TrainingConfig training) {
+        EvolutionConfig.Builder b = EvolutionConfig.DEFAULT.toBuilder();
         EvolutionConfig d = EvolutionConfig.DEFAULT;
-        List<String> names = List.of("logistic", "tanh", "identity");
-        int generations = (int) s.integer("generations", d.generations(), 1, 1_000_000);
-        int population = (int) s.integer("population", d.population(), 2, 100_000);
-        int maxHidden = (int) s.integer("maxHidden", d.maxHidden(), 0, 1000);
-        String connectivity = s.choice("connectivity", d.connectivity(), EvolutionConfig.CONNECTIVITIES);
-        int hiddenLayers = (int) s.integer("hiddenLayers", d.hiddenLayers(), 0, Math.max(1, maxHidden));
-        boolean evolveLinks = s.bool("evolveLinks", d.evolveLinks());
-        boolean evolveHidden = s.bool("evolveHidden", d.evolveHidden());
-        boolean evolveEpochs = s.bool("evolveEpochs", d.evolveEpochs());
-        boolean evolveInitialStep = s.bool("evolveInitialStep", d.evolveInitialStep());
-        boolean evolveActivations = s.bool("evolveActivations", d.evolveActivations());
-        boolean evolveTemplates = s.bool("evolveTemplates", d.evolveTemplates());
-        List<String> acts = s.choices("activations", names);
-        List<Activation> activations = new ArrayList<>();
-        for (String a : acts == null ? names : acts) {
-            activations.add(Activation.fromLabel(a));
-        }
-        Activation hidden = Activation.fromLabel(s.choice("hiddenActivation", d.hiddenActivation().label(), names));
-        Activation output = Activation.fromLabel(s.choice("outputActivation", d.outputActivation().label(), names));
-        double a2 = s.number("regularizationWeight", d.regularizationWeight(), 0, 1);
-        int tournament = (int) s.integer("tournamentSize", d.tournamentSize(), 1, population);
-        double win = s.number("winProbability", d.winProbability(), 0, 1);
-        if (win == 0) {
-            throw new ConfigException(s.path("winProbability"), "must be greater than 0");
-        }
-        double crossover = s.number("crossoverRate", d.crossoverRate(), 0, 1);
-        double mutation = s.optionalNumber("mutationRate", 0, 1);
-        int elitism = (int) s.integer("elitism", d.elitism(), 0, population - 1);
-        boolean lamarckian = s.bool("lamarckian", d.lamarckian());
-        double density = s.number("initialDensity", d.initialDensity(), 0, 1);
-        int minEpochs = (int) s.integer("minEpochs", Math.min(d.minEpochs(), training.maxEpochs()), 0,
-                training.maxEpochs());
-        int epochBits = (int) s.integer("epochBits", d.epochBits(), 1, 20);
-        long seed = s.integer("seed", d.seed(), Long.MIN_VALUE, Long.MAX_VALUE);
+        b.generations(s.int32("generations", d.generations()))
+                .population(s.int32("population", d.population()))
+                .maxHidden(s.int32("maxHidden", d.maxHidden()))
+                .connectivity(s.choice("connectivity", d.connectivity(), Connectivity.class))
+                .hiddenLayers(s.int32("hiddenLayers", d.hiddenLayers()))
+                .evolveLinks(s.bool("evolveLinks", d.evolveLinks()))
+                .evolveHidden(s.bool("evolveHidden", d.evolveHidden()))
+                .evolveEpochs(s.bool("evolveEpochs", d.evolveEpochs()))
+                .evolveInitialStep(s.bool("evolveInitialStep", d.evolveInitialStep()))
+                .evolveActivations(s.bool("evolveActivations", d.evolveActivations()))
+                .evolveTemplates(s.bool("evolveTemplates", d.evolveTemplates()));
+        List<Activation> acts = s.choices("activations", Activation.class);
+        b.activations(acts == null ? d.activations() : acts)
+                .hiddenActivation(s.choice("hiddenActivation", d.hiddenActivation(), Activation.class))
+                .outputActivation(s.choice("outputActivation", d.outputActivation(), Activation.class))
+                .regularizationWeight(s.number("regularizationWeight", d.regularizationWeight()))
+                .tournamentSize(s.int32("tournamentSize", d.tournamentSize()))
+                .winProbability(s.number("winProbability", d.winProbability()))
+                .crossoverRate(s.number("crossoverRate", d.crossoverRate()))
+                .mutationRate(s.optionalNumber("mutationRate"))
+                .elitism(s.int32("elitism", d.elitism()))
+                .lamarckian(s.bool("lamarckian", d.lamarckian()))
+                .initialDensity(s.number("initialDensity", d.initialDensity()))
+                // a default above a small epoch limit would be an error the user did not make
+                .minEpochs(s.int32("minEpochs", Math.min(d.minEpochs(), training.maxEpochs())))
+                .epochBits(s.int32("epochBits", d.epochBits()))
+                .seed(s.integer("seed", d.seed()));
         s.finish();
-        return new EvolutionConfig(generations, population, maxHidden, connectivity, hiddenLayers, evolveLinks,
-                evolveHidden, evolveEpochs, evolveInitialStep, evolveActivations, evolveTemplates, activations,
-                hidden, output, a2, tournament, win, crossover, mutation, elitism, lamarckian, density, minEpochs,
-                epochBits, seed);
+        return b.build();
     }
 
-    private static DatasetSpec dataset(Section s) {
-        String samplerName = s.choice("sampler", "swing", List.of("swing", "swing-twist", "uniform"));
-        double[] twist = s.range("twistRangeDeg", -180, 180);
+    private static DatasetSpec dataset(JsonObjectReader s) {
+        DatasetSpec d = DatasetSpec.DEFAULT;
+        SamplerSpec.Kind kind = s.choice("sampler", d.sampler().kind(), SamplerSpec.Kind.class);
+        double[] twist = twistRange(s);
         SamplerSpec sampler;
-        switch (samplerName) {
-            case "swing-twist":
+        switch (kind) {
+            case SWING_TWIST:
                 sampler = twist == null ? new SamplerSpec.SwingTwist(-180, 180)
                         : new SamplerSpec.SwingTwist(twist[0], twist[1]);
                 break;
-            case "uniform":
+            case UNIFORM:
                 sampler = new SamplerSpec.Uniform();
                 break;
             default:
                 sampler = new SamplerSpec.Swing();
                 break;
         }
-        if (twist != null && !(sampler instanceof SamplerSpec.SwingTwist)) {
-            throw new ConfigException(s.path("twistRangeDeg"), "applies only to the sampler \"swing-twist\"");
+        if (twist != null && kind != SamplerSpec.Kind.SWING_TWIST) {
+            throw s.fail("twistRangeDeg", "applies only to the sampler \"swing-twist\"");
         }
-        int train = (int) s.integer("train", 1000, 1, MAX_SPLIT);
-        int validation = (int) s.integer("validation", 500, 0, MAX_SPLIT);
-        int test = (int) s.integer("test", 1000, 0, MAX_SPLIT);
-        HemisphereMode hemisphere = HemisphereMode.fromLabel(
-                s.choice("hemisphere", "as-sampled", List.of("as-sampled", "canonical", "both")));
-        TargetKind target = TargetKind.fromLabel(s.choice("target", "correction", List.of("correction", "corrected")));
-        double share = s.optionalNumber("invalidShare", 0, 1);
-        long seed = s.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
+        int train = s.int32("train", d.train());
+        int validation = s.int32("validation", d.validation());
+        int test = s.int32("test", d.test());
+        HemisphereMode hemisphere = s.choice("hemisphere", d.hemisphere(), HemisphereMode.class);
+        TargetKind target = s.choice("target", d.target(), TargetKind.class);
+        OptionalDouble share = s.optionalNumber("invalidShare");
+        long seed = s.integer("seed", d.seed());
         s.finish();
-        return new DatasetSpec(sampler, train, validation, test, hemisphere, target,
-                Double.isNaN(share) ? OptionalDouble.empty() : OptionalDouble.of(share), seed);
+        return new DatasetSpec(sampler, train, validation, test, hemisphere, target, share, seed);
+    }
+
+    /** {@code [min, max]}, or null when absent; the range rule is {@link SamplerSpec.SwingTwist}'s. */
+    private static double[] twistRange(JsonObjectReader s) {
+        JsonNode v = s.value("twistRangeDeg");
+        if (v == null) {
+            return null;
+        }
+        if (!v.isArray() || v.size() != 2 || !v.get(0).isNumber() || !v.get(1).isNumber()) {
+            throw s.fail("twistRangeDeg", "must be an array of two numbers [min, max], got "
+                    + JsonObjectReader.describe(v));
+        }
+        String where = s.path("twistRangeDeg");
+        return new double[] {JsonObjectReader.number(v.get(0), where), JsonObjectReader.number(v.get(1), where)};
+    }
+
+    /** A direction: {@code "X"}, {@code "Y"}, {@code "Z"} or a non-zero {@code [x, y, z]}, normalised. */
+    private static Vec3 direction(JsonObjectReader s, String key, Vec3 def) {
+        JsonNode v = s.value(key);
+        return v == null ? def : toDirection(s.path(key), v);
+    }
+
+    private static Vec3 requiredDirection(JsonObjectReader s, String key) {
+        JsonNode v = s.value(key);
+        if (v == null) {
+            throw s.fail(key, "is required");
+        }
+        return toDirection(s.path(key), v);
+    }
+
+    /** A list of directions given as vectors or axis names (the polygon checks how many). */
+    private static List<Vec3> directions(JsonObjectReader s, String key) {
+        JsonNode v = s.value(key);
+        if (v == null) {
+            throw s.fail(key, "is required");
+        }
+        if (!v.isArray()) {
+            throw s.fail(key, "must be an array of [x, y, z] directions, got " + JsonObjectReader.describe(v));
+        }
+        List<Vec3> out = new ArrayList<>();
+        for (int i = 0; i < v.size(); i++) {
+            out.add(toDirection(s.path(key) + "[" + i + "]", v.get(i)));
+        }
+        return out;
+    }
+
+    private static Vec3 toDirection(String where, JsonNode v) {
+        if (v.isTextual()) {
+            try {
+                return Vec3.axis(v.asText());
+            } catch (IllegalArgumentException e) {
+                throw new ConfigException(where, "must be \"X\", \"Y\", \"Z\" or [x, y, z], got \"" + v.asText() + "\"");
+            }
+        }
+        if (!v.isArray() || v.size() != 3) {
+            throw new ConfigException(where, "must be \"X\", \"Y\", \"Z\" or [x, y, z], got "
+                    + JsonObjectReader.describe(v));
+        }
+        double[] c = new double[3];
+        for (int i = 0; i < 3; i++) {
+            if (!v.get(i).isNumber() || !Double.isFinite(v.get(i).asDouble())) {
+                throw new ConfigException(where, "components must be finite numbers, got "
+                        + JsonObjectReader.describe(v.get(i)));
+            }
+            c[i] = v.get(i).asDouble();
+        }
+        Vec3 d = new Vec3(c[0], c[1], c[2]);
+        if (Double.isInfinite(d.norm())) { // the squared length overflows: scaling down keeps the direction
+            double m = Math.max(Math.abs(c[0]), Math.max(Math.abs(c[1]), Math.abs(c[2])));
+            d = new Vec3(c[0] / m, c[1] / m, c[2] / m);
+        }
+        if (d.norm() < 1e-12) {
+            throw new ConfigException(where, "must be a non-zero vector, got " + d);
+        }
+        return d.normalize();
     }
 }

@@ -41,7 +41,7 @@ public final class ConfigWriter {
         o.put("generations", e.generations());
         o.put("population", e.population());
         o.put("maxHidden", e.maxHidden());
-        o.put("connectivity", e.connectivity());
+        o.put("connectivity", e.connectivity().label());
         o.put("hiddenLayers", e.hiddenLayers());
         o.put("evolveLinks", e.evolveLinks());
         o.put("evolveHidden", e.evolveHidden());
@@ -57,10 +57,10 @@ public final class ConfigWriter {
         o.put("tournamentSize", e.tournamentSize());
         o.put("winProbability", e.winProbability());
         o.put("crossoverRate", e.crossoverRate());
-        if (Double.isNaN(e.mutationRate())) {
-            o.putNull("mutationRate");
+        if (e.mutationRate().isPresent()) {
+            o.put("mutationRate", e.mutationRate().getAsDouble());
         } else {
-            o.put("mutationRate", e.mutationRate());
+            o.putNull("mutationRate");
         }
         o.put("elitism", e.elitism());
         o.put("lamarckian", e.lamarckian());
@@ -82,7 +82,7 @@ public final class ConfigWriter {
         o.put("maxEpochs", t.maxEpochs());
         o.put("stopError", t.stopError());
         o.put("stopMeasure", t.stopMeasure().label());
-        o.put("weightInit", t.weightInit());
+        o.put("weightInit", t.weightInit().label());
         o.put("initRange", t.initRange());
         o.put("hidden", t.hidden());
         return o;
@@ -90,7 +90,7 @@ public final class ConfigWriter {
 
     public static ObjectNode constraint(ConstraintConfig cc) {
         ObjectNode o = F.objectNode();
-        o.put("type", cc.type());
+        o.put("type", cc.shape().label());
         o.set("center", direction(cc.center()));
         if (cc instanceof ConstraintConfig.Cone) {
             o.put("radiusDeg", ((ConstraintConfig.Cone) cc).radiusDeg());

@@ -1,30 +1,158 @@
 package org.evojoint.config;
 
+import static org.evojoint.io.Checks.intIn;
+import static org.evojoint.io.Checks.numberIn;
+import static org.evojoint.io.Checks.present;
+
 import org.evojoint.training.RpropSettings;
+import org.evojoint.training.RpropVariant;
 import org.evojoint.training.StopMeasure;
 import org.evojoint.training.Trainer;
+import org.evojoint.training.WeightInit;
 
 /**
  * The {@code training} section: RPROP, stopping and weight initialisation. Documented in
- * {@code docs/evolution.md}.
+ * {@code docs/evolution.md}. Immutable; the values validate themselves (messages name the {@code training} key),
+ * and {@link #toBuilder()} changes single keys.
  *
  * @param rprop       variant and constants (the initial step is the paper's "learning rate")
- * @param maxEpochs   the epoch limit (Table I: 500); with evolved epochs, the gene's upper bound
- * @param stopError   training stops once the stopping measure is at or below this (Table I: 0.001)
+ * @param maxEpochs   the epoch limit (Table I: 500), in [1, 10^7]; with evolved epochs, the gene's upper bound
+ * @param stopError   training stops once the stopping measure is at or below this (Table I: 0.001), in [0, 1e300]
  * @param stopMeasure which training error is compared with {@code stopError}
- * @param weightInit  {@code uniform} (in {@code [-initRange, initRange]}) or {@code fan-in} (uniform in
- *                    {@code [-r, r]}, {@code r = initRange / sqrt(fan-in + 1)} per node)
- * @param initRange   the initialisation range
- * @param hidden      hidden nodes of the fixed layered topology that {@code evojoint train} uses by default
+ * @param weightInit  how initial weights are drawn, within {@code initRange}
+ * @param initRange   the initialisation range, in [0, 1000]
+ * @param hidden      hidden nodes of the fixed layered topology that {@code evojoint train} uses by default, in
+ *                    [0, 1000]
  */
 public record TrainingConfig(RpropSettings rprop, int maxEpochs, double stopError, StopMeasure stopMeasure,
-                             String weightInit, double initRange, int hidden) {
+                             WeightInit weightInit, double initRange, int hidden) {
+
+    /** The largest {@code maxEpochs} accepted. */
+    public static final int MAX_EPOCHS = 10_000_000;
 
     public static final TrainingConfig DEFAULT = new TrainingConfig(
             RpropSettings.DEFAULT, 500, 0.001, StopMeasure.SSE,
-            "uniform", 0.1, 20);
+            WeightInit.UNIFORM, 0.1, 20);
+
+    public TrainingConfig {
+        present("training", rprop);
+        intIn("training.maxEpochs", maxEpochs, 1, MAX_EPOCHS);
+        numberIn("training.stopError", stopError, 0, 1e300);
+        present("training.stopMeasure", stopMeasure);
+        present("training.weightInit", weightInit);
+        numberIn("training.initRange", initRange, 0, 1e3);
+        intIn("training.hidden", hidden, 0, 1000);
+    }
 
     public Trainer trainer() {
         return new Trainer(rprop, stopError, stopMeasure);
+    }
+
+    /** A builder starting from these values. */
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
+
+    /** A builder starting from {@link #DEFAULT}. */
+    public static Builder builder() {
+        return new Builder(DEFAULT);
+    }
+
+    /** Changes keys of a {@link TrainingConfig} one at a time; {@link #build()} validates the result. */
+    public static final class Builder {
+        private RpropVariant algorithm;
+        private double etaPlus, etaMinus, initialStep, minStep, maxStep;
+        private int maxEpochs;
+        private double stopError;
+        private StopMeasure stopMeasure;
+        private WeightInit weightInit;
+        private double initRange;
+        private int hidden;
+
+        private Builder(TrainingConfig c) {
+            rprop(c.rprop);
+            maxEpochs = c.maxEpochs;
+            stopError = c.stopError;
+            stopMeasure = c.stopMeasure;
+            weightInit = c.weightInit;
+            initRange = c.initRange;
+            hidden = c.hidden;
+        }
+
+        /** Every RPROP key at once. */
+        public Builder rprop(RpropSettings r) {
+            algorithm = r.variant();
+            etaPlus = r.etaPlus();
+            etaMinus = r.etaMinus();
+            initialStep = r.initialStep();
+            minStep = r.minStep();
+            maxStep = r.maxStep();
+            return this;
+        }
+
+        public Builder algorithm(RpropVariant v) {
+            algorithm = v;
+            return this;
+        }
+
+        public Builder etaPlus(double v) {
+            etaPlus = v;
+            return this;
+        }
+
+        public Builder etaMinus(double v) {
+            etaMinus = v;
+            return this;
+        }
+
+        public Builder initialStep(double v) {
+            initialStep = v;
+            return this;
+        }
+
+        public Builder minStep(double v) {
+            minStep = v;
+            return this;
+        }
+
+        public Builder maxStep(double v) {
+            maxStep = v;
+            return this;
+        }
+
+        public Builder maxEpochs(int v) {
+            maxEpochs = v;
+            return this;
+        }
+
+        public Builder stopError(double v) {
+            stopError = v;
+            return this;
+        }
+
+        public Builder stopMeasure(StopMeasure v) {
+            stopMeasure = v;
+            return this;
+        }
+
+        public Builder weightInit(WeightInit v) {
+            weightInit = v;
+            return this;
+        }
+
+        public Builder initRange(double v) {
+            initRange = v;
+            return this;
+        }
+
+        public Builder hidden(int v) {
+            hidden = v;
+            return this;
+        }
+
+        public TrainingConfig build() {
+            return new TrainingConfig(new RpropSettings(algorithm, etaPlus, etaMinus, initialStep, minStep, maxStep),
+                    maxEpochs, stopError, stopMeasure, weightInit, initRange, hidden);
+        }
     }
 }

@@ -1,7 +1,9 @@
 package org.evojoint.constraint;
 
+import org.evojoint.io.InputException;
+
 /** A constraint definition that describes no usable region (a degenerate cone or polygon). */
-public final class InvalidConstraintException extends IllegalArgumentException {
+public final class InvalidConstraintException extends InputException {
 
     private static final long serialVersionUID = 1L;
 

@@ -121,17 +121,22 @@ public final class DatasetCsv {
             builders.put(s, new PatternSet.Builder(1024));
         }
         TextInput.read(path, r -> {
+            // blank lines are skipped everywhere, before the header too
             String header = TextInput.header(r);
+            int lineNo = 1;
+            while (header != null && header.isBlank()) {
+                header = r.readLine();
+                lineNo++;
+            }
             if (header == null) {
                 throw new InputFileException(path, "the file is empty (expected the header " + HEADER + ")");
             }
             if (!header.trim().equals(HEADER)) {
-                throw new InputFileException(path, "line 1: unexpected header \"" + TextInput.abbreviate(header)
-                        + "\" (expected " + HEADER + ")");
+                throw new InputFileException(path, "line " + lineNo + ": unexpected header \""
+                        + TextInput.abbreviate(header) + "\" (expected " + HEADER + ")");
             }
             double[] in = new double[4], out = new double[4];
             String line;
-            int lineNo = 1;
             while ((line = r.readLine()) != null) {
                 lineNo++;
                 if (line.isBlank()) {

@@ -4,6 +4,7 @@ import java.util.EnumMap;
 import java.util.Map;
 
 import org.evojoint.constraint.Joint;
+import org.evojoint.io.InputException;
 import org.evojoint.quaternion.QuaternionArrays;
 import org.evojoint.random.Rng;
 
@@ -30,7 +31,7 @@ public final class DatasetGenerator {
     }
 
     /** Thrown when balancing asks for a class the constraint almost never produces. */
-    public static final class BalancingException extends IllegalArgumentException {
+    public static final class BalancingException extends InputException {
         private static final long serialVersionUID = 1L;
 
         BalancingException(String message) {

@@ -1,23 +1,42 @@
 package org.evojoint.dataset;
 
+import static org.evojoint.io.Checks.intIn;
+import static org.evojoint.io.Checks.numberIn;
+import static org.evojoint.io.Checks.present;
+
 import java.util.OptionalDouble;
 
 /**
- * What to generate: the sampler, split sizes, input hemisphere, target representation, optional balancing of
- * the invalid share, and the seed.
+ * What to generate (the {@code dataset} section of a configuration): the sampler, split sizes, input hemisphere,
+ * target representation, optional balancing of the invalid share, and the seed. Immutable; the values validate
+ * themselves (messages name the {@code dataset} key), and {@link #toBuilder()} changes single keys.
  *
+ * @param train        training patterns, in [1, {@link #MAX_SPLIT}]
+ * @param validation   validation patterns, in [0, {@link #MAX_SPLIT}]
+ * @param test         test patterns, in [0, {@link #MAX_SPLIT}]
  * @param invalidShare when present, each split has exactly {@code round(share * size)} invalid patterns
- *                     (rejection sampling); when empty, the share is whatever the sampler gives
+ *                     (rejection sampling), a share in [0, 1]; when empty, the share is whatever the sampler gives
  */
 public record DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
                           TargetKind target, OptionalDouble invalidShare, long seed) {
 
+    /** Largest split size accepted (patterns), to catch typos before they exhaust memory. */
+    public static final int MAX_SPLIT = 10_000_000;
+
+    /** The defaults: swing sampling, 1000/500/1000 patterns, as sampled, corrections, no balancing, seed 1. */
+    public static final DatasetSpec DEFAULT = new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
+            HemisphereMode.AS_SAMPLED, TargetKind.CORRECTION, OptionalDouble.empty(), 1);
+
     public DatasetSpec {
-        if (train < 0 || validation < 0 || test < 0) {
-            throw new IllegalArgumentException("split sizes must be non-negative");
-        }
-        if (invalidShare.isPresent() && !(invalidShare.getAsDouble() >= 0 && invalidShare.getAsDouble() <= 1)) {
-            throw new IllegalArgumentException("the invalid share must be in [0, 1], got " + invalidShare);
+        present("dataset.sampler", sampler);
+        intIn("dataset.train", train, 1, MAX_SPLIT);
+        intIn("dataset.validation", validation, 0, MAX_SPLIT);
+        intIn("dataset.test", test, 0, MAX_SPLIT);
+        present("dataset.hemisphere", hemisphere);
+        present("dataset.target", target);
+        present("dataset.invalidShare", invalidShare);
+        if (invalidShare.isPresent()) {
+            numberIn("dataset.invalidShare", invalidShare.getAsDouble(), 0, 1);
         }
     }
 
@@ -26,6 +45,94 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
             case TRAIN: return train;
             case VALIDATION: return validation;
             default: return test;
+        }
+    }
+
+    /** A builder starting from these values. */
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
+
+    /** A builder starting from {@link #DEFAULT}. */
+    public static Builder builder() {
+        return new Builder(DEFAULT);
+    }
+
+    /** Changes keys of a {@link DatasetSpec} one at a time; {@link #build()} validates the result. */
+    public static final class Builder {
+        private SamplerSpec sampler;
+        private int train, validation, test;
+        private HemisphereMode hemisphere;
+        private TargetKind target;
+        private OptionalDouble invalidShare;
+        private long seed;
+
+        private Builder(DatasetSpec d) {
+            sampler = d.sampler;
+            train = d.train;
+            validation = d.validation;
+            test = d.test;
+            hemisphere = d.hemisphere;
+            target = d.target;
+            invalidShare = d.invalidShare;
+            seed = d.seed;
+        }
+
+        /** The sampler, and with it the twist range of {@code swing-twist}. */
+        public Builder sampler(SamplerSpec v) {
+            sampler = v;
+            return this;
+        }
+
+        public Builder train(int v) {
+            train = v;
+            return this;
+        }
+
+        public Builder validation(int v) {
+            validation = v;
+            return this;
+        }
+
+        public Builder test(int v) {
+            test = v;
+            return this;
+        }
+
+        /** All three split sizes. */
+        public Builder splits(int train, int validation, int test) {
+            return train(train).validation(validation).test(test);
+        }
+
+        public Builder hemisphere(HemisphereMode v) {
+            hemisphere = v;
+            return this;
+        }
+
+        public Builder target(TargetKind v) {
+            target = v;
+            return this;
+        }
+
+        /** Balancing: exactly this share of invalid patterns in every split. */
+        public Builder invalidShare(double v) {
+            invalidShare = OptionalDouble.of(v);
+            return this;
+        }
+
+        /** No balancing: the share is whatever the sampler gives. */
+        public Builder unbalanced() {
+            invalidShare = OptionalDouble.empty();
+            return this;
+        }
+
+        public Builder seed(long v) {
+            seed = v;
+            return this;
+        }
+
+        public DatasetSpec build() {
+            return new DatasetSpec(sampler, train, validation, test, hemisphere, target, invalidShare, seed);
         }
     }
 }

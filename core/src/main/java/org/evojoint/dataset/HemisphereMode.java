@@ -1,9 +1,13 @@
 package org.evojoint.dataset;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
+
 /**
  * Which of the two quaternions {@code q}, {@code -q} of a sampled rotation the dataset presents as input.
  */
-public enum HemisphereMode {
+public enum HemisphereMode implements Labeled {
     /** As the sampler produced it (the swing sampler already gives {@code w >= 0}). */
     AS_SAMPLED("as-sampled"),
     /** Always {@code w >= 0}: the paper's "non-ambiguous" (non-AMB) datasets. */
@@ -17,16 +21,17 @@ public enum HemisphereMode {
         this.label = label;
     }
 
+    @Override
     public String label() {
         return label;
     }
 
     public static HemisphereMode fromLabel(String label) {
-        for (HemisphereMode m : values()) {
-            if (m.label.equals(label)) {
-                return m;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(HemisphereMode.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 }

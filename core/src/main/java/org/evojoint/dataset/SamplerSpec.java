@@ -1,17 +1,52 @@
 package org.evojoint.dataset;
 
+import java.util.List;
+
+import org.evojoint.io.Checks;
+import org.evojoint.io.InvalidValueException;
+import org.evojoint.io.Labeled;
 import org.evojoint.quaternion.QuaternionArrays;
 import org.evojoint.quaternion.Vec3;
 import org.evojoint.random.Rng;
 
 /**
  * How orientations are drawn. All samplers produce unit quaternions; given the same generator state they
- * consume the same number of draws per sample, so streams stay aligned.
+ * consume the same number of draws per sample, so streams stay aligned. Immutable; the values validate themselves
+ * (messages name the {@code dataset} key).
  */
 public sealed interface SamplerSpec {
 
+    /** The kinds of sampler, as {@code dataset.sampler} names them. */
+    enum Kind implements Labeled {
+        SWING("swing"), SWING_TWIST("swing-twist"), UNIFORM("uniform");
+
+        private final String label;
+
+        Kind(String label) {
+            this.label = label;
+        }
+
+        @Override
+        public String label() {
+            return label;
+        }
+
+        public static Kind fromLabel(String label) {
+            return Labeled.fromLabel(Kind.class, label);
+        }
+
+        /** Every label, in declaration order. */
+        public static List<String> labels() {
+            return Labeled.labels(values());
+        }
+    }
+
+    Kind kind();
+
     /** The name used in configuration files. */
-    String label();
+    default String label() {
+        return kind().label();
+    }
 
     /**
      * Writes one orientation into {@code out[0..3]} for a limb with unit rest direction {@code a}.
@@ -25,8 +60,8 @@ public sealed interface SamplerSpec {
      */
     record Swing() implements SamplerSpec {
         @Override
-        public String label() {
-            return "swing";
+        public Kind kind() {
+            return Kind.SWING;
         }
 
         @Override
@@ -45,14 +80,14 @@ public sealed interface SamplerSpec {
     record SwingTwist(double minDeg, double maxDeg) implements SamplerSpec {
         public SwingTwist {
             if (!(minDeg >= -180 && maxDeg <= 180 && minDeg <= maxDeg)) {
-                throw new IllegalArgumentException("the twist range must satisfy -180 <= min <= max <= 180, got ["
-                        + minDeg + ", " + maxDeg + "]");
+                throw new InvalidValueException("dataset.twistRangeDeg", "must satisfy -180 <= min <= max <= 180, got ["
+                        + Checks.format(minDeg) + ", " + Checks.format(maxDeg) + "]");
             }
         }
 
         @Override
-        public String label() {
-            return "swing-twist";
+        public Kind kind() {
+            return Kind.SWING_TWIST;
         }
 
         @Override
@@ -68,8 +103,8 @@ public sealed interface SamplerSpec {
     /** Rotations uniform on SO(3) (Shoemake's method), on both hemispheres. */
     record Uniform() implements SamplerSpec {
         @Override
-        public String label() {
-            return "uniform";
+        public Kind kind() {
+            return Kind.UNIFORM;
         }
 
         @Override

@@ -1,7 +1,11 @@
 package org.evojoint.dataset;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
+
 /** What a pattern's output (the network's target) represents. */
-public enum TargetKind {
+public enum TargetKind implements Labeled {
     /** The correction {@code k}: the identity when valid, otherwise the minimal rotation to the boundary. */
     CORRECTION("correction"),
     /**
@@ -16,16 +20,17 @@ public enum TargetKind {
         this.label = label;
     }
 
+    @Override
     public String label() {
         return label;
     }
 
     public static TargetKind fromLabel(String label) {
-        for (TargetKind t : values()) {
-            if (t.label.equals(label)) {
-                return t;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(TargetKind.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 }

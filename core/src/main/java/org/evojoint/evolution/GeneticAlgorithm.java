@@ -38,7 +38,7 @@ public final class GeneticAlgorithm {
         this.evaluator = new PopulationEvaluator(problem, evo.seed());
         this.selector = new TournamentSelector(evo.tournamentSize(), evo.winProbability());
         int length = problem.layout().length();
-        double rate = Double.isNaN(evo.mutationRate()) ? (length == 0 ? 0 : 1.0 / length) : evo.mutationRate();
+        double rate = evo.mutationRate().orElse(length == 0 ? 0 : 1.0 / length);
         this.mutation = new BitFlipMutation(rate);
         this.clock = clock;
     }

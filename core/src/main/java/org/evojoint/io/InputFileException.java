@@ -6,7 +6,7 @@ import java.nio.file.Path;
  * An input file that cannot be used: missing, unreadable, or malformed. The message is one line and starts
  * with the file name.
  */
-public final class InputFileException extends RuntimeException {
+public final class InputFileException extends InputException {
 
     private static final long serialVersionUID = 1L;
 

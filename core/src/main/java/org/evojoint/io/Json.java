@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.JsonStreamContext;
 import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.json.JsonReadFeature;
 import com.fasterxml.jackson.databind.DeserializationFeature;
@@ -69,11 +70,36 @@ public final class Json {
             reason = "unreadable";
         }
         reason = reason.replaceAll("\\s+", " ").trim();
+        java.util.regex.Matcher nonNumeric = NON_NUMERIC.matcher(reason);
+        if (nonNumeric.find()) {
+            // Jackson would advise enabling a parser feature; the file is what needs changing
+            String key = e.getProcessor() instanceof JsonParser p ? path(p.getParsingContext()) : "";
+            reason = "JSON has no NaN or Infinity; " + (key.isEmpty() ? "a value" : key) + " is " + nonNumeric.group(1)
+                    + " (write a finite number, or leave the key out for its default)";
+        }
         JsonLocation loc = e.getLocation();
         if (loc != null && loc.getLineNr() > 0) {
             return "malformed JSON at line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ": " + reason;
         }
         return "malformed JSON: " + reason;
+    }
+
+    /** Jackson's complaint about NaN, Infinity and their signed forms, which strict JSON does not have. */
+    private static final java.util.regex.Pattern NON_NUMERIC =
+            java.util.regex.Pattern.compile("^Non-standard token '([^']*)'.*ALLOW_NON_NUMERIC_NUMBERS");
+
+    /** The dotted key path of the parser's position ({@code training.etaPlus}, {@code vertices[2]}), or "". */
+    private static String path(JsonStreamContext ctx) {
+        java.util.Deque<String> parts = new java.util.ArrayDeque<>();
+        for (JsonStreamContext c = ctx; c != null && !c.inRoot(); c = c.getParent()) {
+            if (c.inObject() && c.getCurrentName() != null) {
+                parts.push("." + c.getCurrentName());
+            } else if (c.inArray()) {
+                parts.push("[" + Math.max(0, c.getCurrentIndex()) + "]");
+            }
+        }
+        String p = String.join("", parts);
+        return p.startsWith(".") ? p.substring(1) : p;
     }
 
     /** Pretty-printed JSON text of {@code node}, ending with a newline. */

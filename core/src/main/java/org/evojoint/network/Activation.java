@@ -1,5 +1,9 @@
 package org.evojoint.network;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
+
 /**
  * The activation-function templates a node can use. A node computes
  * {@code activation(gain * (bias + sum of weight x source output))}; the gain is 1 unless activation-template
@@ -9,7 +13,7 @@ package org.evojoint.network;
  * bit tricks); scalar and vectorised loops therefore give bit-for-bit the same results, and training, evaluation
  * and single queries agree exactly.
  */
-public enum Activation {
+public enum Activation implements Labeled {
     /** {@code 1 / (1 + e^-x)}. */
     LOGISTIC("logistic"),
     /** {@code tanh(x)}, computed as {@code 1 - 2 / (1 + e^2x)}. */
@@ -29,17 +33,18 @@ public enum Activation {
     }
 
     /** The name used in configuration and net files. */
+    @Override
     public String label() {
         return label;
     }
 
     public static Activation fromLabel(String label) {
-        for (Activation a : values()) {
-            if (a.label.equals(label)) {
-                return a;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(Activation.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 
     /** The function's value at {@code x}. */

@@ -1,7 +1,11 @@
 package org.evojoint.network;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
+
 /** The role of a node in a network. */
-public enum NodeRole {
+public enum NodeRole implements Labeled {
     INPUT("input"), HIDDEN("hidden"), OUTPUT("output");
 
     private final String label;
@@ -10,16 +14,17 @@ public enum NodeRole {
         this.label = label;
     }
 
+    @Override
     public String label() {
         return label;
     }
 
     public static NodeRole fromLabel(String label) {
-        for (NodeRole r : values()) {
-            if (r.label.equals(label)) {
-                return r;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(NodeRole.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 }

@@ -1,11 +1,15 @@
 package org.evojoint.training;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
+
 /**
  * The four RPROP variants. "+" variants revert the last weight step after a gradient sign change (weight
  * backtracking); "i" variants (Igel and Huesken 2000) set the gradient to zero after a sign change, and
  * iRprop+ backtracks only when the error went up.
  */
-public enum RpropVariant {
+public enum RpropVariant implements Labeled {
     /** Riedmiller and Braun (1993), with weight backtracking. */
     RPROP_PLUS("rprop+"),
     /** Without weight backtracking. */
@@ -21,16 +25,17 @@ public enum RpropVariant {
         this.label = label;
     }
 
+    @Override
     public String label() {
         return label;
     }
 
     public static RpropVariant fromLabel(String label) {
-        for (RpropVariant v : values()) {
-            if (v.label.equals(label)) {
-                return v;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(RpropVariant.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 }

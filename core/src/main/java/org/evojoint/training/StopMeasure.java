@@ -1,5 +1,9 @@
 package org.evojoint.training;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
+
 /**
  * The training error that the stopping criterion compares with {@code training.stopError}.
  *
@@ -8,7 +12,7 @@ package org.evojoint.training;
  * to the MSE it reports. SNNS (NetGEN's network manager) batch scripts compare the SSE, or SNNS's "MSE", which
  * is the SSE per pattern. evojoint offers all three.
  */
-public enum StopMeasure {
+public enum StopMeasure implements Labeled {
     /** The training SSE, summed over patterns and outputs. */
     SSE("sse"),
     /** SSE per pattern (SNNS's "MSE"). */
@@ -22,6 +26,7 @@ public enum StopMeasure {
         this.label = label;
     }
 
+    @Override
     public String label() {
         return label;
     }
@@ -36,11 +41,11 @@ public enum StopMeasure {
     }
 
     public static StopMeasure fromLabel(String label) {
-        for (StopMeasure m : values()) {
-            if (m.label.equals(label)) {
-                return m;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(StopMeasure.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 }

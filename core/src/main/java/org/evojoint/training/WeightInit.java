@@ -1,25 +1,42 @@
 package org.evojoint.training;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
 import org.evojoint.network.Topology;
 import org.evojoint.random.Rng;
 
-/** Initial weights and biases. */
-public final class WeightInit {
+/** How initial weights and biases are drawn. */
+public enum WeightInit implements Labeled {
+    /** Every weight and bias uniform in {@code [-range, range]}. */
+    UNIFORM("uniform"),
+    /** Node {@code j}'s incoming weights and bias uniform in {@code [-r, r]}, {@code r = range / sqrt(fan-in + 1)}. */
+    FAN_IN("fan-in");
 
-    public static final String UNIFORM = "uniform";
-    public static final String FAN_IN = "fan-in";
+    private final String label;
 
-    private WeightInit() {
+    WeightInit(String label) {
+        this.label = label;
     }
 
-    /**
-     * A parameter vector for {@code t}: {@code uniform} draws every weight and bias from
-     * {@code [-range, range]}; {@code fan-in} draws node {@code j}'s incoming weights and bias from
-     * {@code [-r, r]} with {@code r = range / sqrt(fan-in + 1)}. Parameters are drawn in parameter-vector order.
-     */
-    public static double[] initialize(Topology t, String type, double range, Rng rng) {
+    @Override
+    public String label() {
+        return label;
+    }
+
+    public static WeightInit fromLabel(String label) {
+        return Labeled.fromLabel(WeightInit.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
+    }
+
+    /** A parameter vector for {@code t} drawn this way; parameters are drawn in parameter-vector order. */
+    public double[] initialize(Topology t, double range, Rng rng) {
         double[] p = new double[t.parameterCount()];
-        boolean fanIn = FAN_IN.equals(type);
+        boolean fanIn = this == FAN_IN;
         for (int l = 0; l < t.linkCount(); l++) {
             double r = fanIn ? range / Math.sqrt(fanIn(t, t.to(l)) + 1.0) : range;
             p[l] = rng.nextDouble(-r, r);
@@ -29,6 +46,11 @@ public final class WeightInit {
             p[t.biasIndex(j)] = rng.nextDouble(-r, r);
         }
         return p;
+    }
+
+    /** {@code type.initialize(t, range, rng)}. */
+    public static double[] initialize(Topology t, WeightInit type, double range, Rng rng) {
+        return type.initialize(t, range, rng);
     }
 
     private static int fanIn(Topology t, int node) {
