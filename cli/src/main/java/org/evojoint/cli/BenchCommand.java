@@ -37,9 +37,10 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code evojoint bench}: the project's performance figures, measured against the targets. */
 @Command(name = "bench", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Measure (a) single-thread training throughput in CUPS on workload W1, (b) nanoseconds",
-            "per single correction query, network against the exact polygon correction for 8, 16, 32 and 64",
-            "vertices, and (c) the wall time of the Table I evolution on the regular 20-degree sample, all cores.",
+        description = {"Measure (a) single-thread training throughput in CUPS on workload W1, (b) nanoseconds"
+                + " per single correction query, network against the exact polygon correction for 8, 16, 32 and 64"
+                + " vertices, and (c) the wall time of the Table I evolution on the regular 20-degree sample, all"
+                + " cores.",
             "Targets: (a) >= 2.0e9 CUPS, (b) <= 200 ns per network query, (c) <= 60 s."})
 final class BenchCommand implements Callable<Integer> {
 

@@ -15,9 +15,9 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code evojoint evolve CONFIG.json --out DIR}: a whole evolution, checkpointed after every generation. */
 @Command(name = "evolve", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Evolve network topologies for a configuration (a genetic algorithm over Miller-matrix",
-            "genomes, each network trained with RPROP) and write the run to DIR: config.json, generations.csv,",
-            "checkpoint.json after every generation, best-net.json and summary.json at the end."})
+        description = "Evolve network topologies for a configuration (a genetic algorithm over Miller-matrix"
+                + " genomes, each network trained with RPROP) and write the run to DIR: config.json, generations.csv,"
+                + " checkpoint.json after every generation, best-net.json and summary.json at the end.")
 final class EvolveCommand implements Callable<Integer> {
 
     @Spec

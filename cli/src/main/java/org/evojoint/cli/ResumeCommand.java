@@ -15,8 +15,8 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code evojoint resume DIR}: continues an interrupted evolution from its last checkpoint. */
 @Command(name = "resume", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Continue an interrupted evolution from its last checkpoint, to the same final result an",
-            "uninterrupted run gives."})
+        description = "Continue an interrupted evolution from its last checkpoint, to the same final result an"
+                + " uninterrupted run gives.")
 final class ResumeCommand implements Callable<Integer> {
 
     @Spec
