@@ -35,8 +35,21 @@ class CliErrorsTest {
         Path badCsv = file("bad.csv", "split,in_w,in_x,in_y,in_z,out_w,out_x,out_y,out_z,valid\n"
                 + "train,1,0,0,0,1,0,0,0,2\n");
         Path headerOnly = file("header.csv", "split,in_w,in_x,in_y,in_z,out_w,out_x,out_y,out_z,valid\n");
+        Path nan = file("nan.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": NaN}}");
+        Path noValidation = file("novalidation.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
+                + " \"dataset\": {\"train\": 10, \"validation\": 0, \"test\": 0},"
+                + " \"evolution\": {\"generations\": 1, \"population\": 2}}");
+        Path smallSeed = file("smallseed.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
+                + " \"dataset\": {\"seed\": -99999999999999999999}}");
         Path good = CliRun.sample(CliRun.REGULAR);
         return Stream.of(
+                Arguments.of("NaN in a configuration", ExitCodes.BAD_INPUT,
+                        new Object[] {"dataset", nan, "--out", out}, "JSON has no NaN or Infinity; constraint.radiusDeg"),
+                Arguments.of("evolution without validation patterns", ExitCodes.BAD_INPUT,
+                        new Object[] {"evolve", noValidation, "--out", dir.resolve("never-run")},
+                        noValidation + ": dataset.validation: evolution needs validation patterns"),
+                Arguments.of("seed below the range", ExitCodes.BAD_INPUT,
+                        new Object[] {"dataset", smallSeed, "--out", out}, "dataset.seed: is too small"),
                 Arguments.of("missing config", ExitCodes.BAD_INPUT, new Object[] {"dataset", missing, "--out", out},
                         missing + ": no such file"),
                 Arguments.of("malformed config", ExitCodes.BAD_INPUT, new Object[] {"dataset", malformed, "--out", out},

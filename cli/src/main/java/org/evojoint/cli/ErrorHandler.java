@@ -4,8 +4,8 @@ import java.io.PrintWriter;
 import java.io.UncheckedIOException;
 import java.util.Locale;
 
-import org.evojoint.config.ConfigException;
 import org.evojoint.io.InputException;
+import org.evojoint.io.InvalidValueException;
 
 import picocli.CommandLine;
 
@@ -28,7 +28,7 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, Comm
         } else if (ex instanceof CliException) {
             code = ((CliException) ex).exitCode();
             message = ex.getMessage();
-        } else if (ex instanceof ConfigException) {
+        } else if (ex instanceof InvalidValueException) {
             code = ExitCodes.BAD_INPUT;
             message = configFile(parseResult) + ex.getMessage();
         } else if (ex instanceof InputException) {
@@ -107,7 +107,7 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, Comm
         return false;
     }
 
-    /** Configuration messages name a key; say which file it is in. */
+    /** Configuration messages ({@link org.evojoint.config.ConfigException} and others) name a key; say which file. */
     private static String configFile(CommandLine.ParseResult parseResult) {
         CommandLine.ParseResult sub = parseResult;
         while (sub.hasSubcommand()) {
