@@ -29,9 +29,6 @@ import org.evojoint.training.WeightInit;
  */
 public final class ConfigReader {
 
-    /** Largest split size accepted (patterns). */
-    public static final int MAX_SPLIT = DatasetSpec.MAX_SPLIT;
-
     private ConfigReader() {
     }
 
