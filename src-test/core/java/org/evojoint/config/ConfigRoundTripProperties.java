@@ -42,6 +42,18 @@ class ConfigRoundTripProperties {
         assertThat(ConfigWriter.toJsonString(back)).isEqualTo(json);
     }
 
+    @Property(tries = 100, seed = "20260102")
+    void buildersRebuildEqualValues(@ForAll("configs") RunConfig c) {
+        assertThat(c.toBuilder().build()).isEqualTo(c);
+        assertThat(c.evolution().toBuilder().build()).isEqualTo(c.evolution());
+        assertThat(c.training().toBuilder().build()).isEqualTo(c.training());
+        assertThat(c.dataset().toBuilder().build()).isEqualTo(c.dataset());
+        ConstraintConfig k = c.constraint();
+        ConstraintConfig rebuilt = k instanceof ConstraintConfig.Cone cone ? cone.toBuilder().build()
+                : ((ConstraintConfig.Polygon) k).toBuilder().build();
+        assertThat(rebuilt).isEqualTo(k);
+    }
+
     @Example
     void samplesSurviveTheRoundTrip() {
         for (String name : List.of(Samples.REGULAR, Samples.IRREGULAR)) {
