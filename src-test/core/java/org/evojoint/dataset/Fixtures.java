@@ -37,8 +37,7 @@ final class Fixtures {
     }
 
     static DatasetSpec withSeed(DatasetSpec s, long seed) {
-        return new DatasetSpec(s.sampler(), s.train(), s.validation(), s.test(), s.hemisphere(), s.target(),
-                s.invalidShare(), seed);
+        return s.toBuilder().seed(seed).build();
     }
 
     static int negativeW(PatternSet set) {

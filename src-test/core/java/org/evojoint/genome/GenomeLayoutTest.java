@@ -398,9 +398,7 @@ class GenomeLayoutTest {
     }
 
     private static TrainingConfig training(int maxEpochs) {
-        TrainingConfig d = TrainingConfig.DEFAULT;
-        return new TrainingConfig(d.rprop(), maxEpochs, d.stopError(), d.stopMeasure(), d.weightInit(),
-                d.initRange(), d.hidden());
+        return TrainingConfig.DEFAULT.toBuilder().maxEpochs(maxEpochs).build();
     }
 
     private static int epochs(GenomeLayout l, int bits, int v) {

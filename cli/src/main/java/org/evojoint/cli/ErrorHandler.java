@@ -91,7 +91,8 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler, Comm
             return "no set limit";
         }
         double mb = bytes / (1024.0 * 1024);
-        return mb >= 1024 ? String.format(Locale.ROOT, "%.1f GB", mb / 1024) : String.format(Locale.ROOT, "%.0f MB", mb);
+        return mb >= 1024 ? String.format(Locale.ROOT, "%.1f GB", mb / 1024)
+                : String.format(Locale.ROOT, "%.0f MB", mb);
     }
 
     /** {@code --debug} given at any level of the command line, or {@code EVOJOINT_DEBUG} set. */

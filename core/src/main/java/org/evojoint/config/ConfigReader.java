@@ -220,7 +220,8 @@ public final class ConfigReader {
             try {
                 return Vec3.axis(v.asText());
             } catch (IllegalArgumentException e) {
-                throw new ConfigException(where, "must be \"X\", \"Y\", \"Z\" or [x, y, z], got \"" + v.asText() + "\"");
+                throw new ConfigException(where, "must be \"X\", \"Y\", \"Z\" or [x, y, z], got \"" + v.asText()
+                        + "\"");
             }
         }
         if (!v.isArray() || v.size() != 3) {

@@ -1,6 +1,10 @@
 package org.evojoint.io;
 
 import java.nio.file.Path;
+import java.util.ArrayDeque;
+import java.util.Deque;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;
@@ -70,7 +74,7 @@ public final class Json {
             reason = "unreadable";
         }
         reason = reason.replaceAll("\\s+", " ").trim();
-        java.util.regex.Matcher nonNumeric = NON_NUMERIC.matcher(reason);
+        Matcher nonNumeric = NON_NUMERIC.matcher(reason);
         if (nonNumeric.find()) {
             // Jackson would advise enabling a parser feature; the file is what needs changing
             String key = e.getProcessor() instanceof JsonParser p ? path(p.getParsingContext()) : "";
@@ -85,12 +89,12 @@ public final class Json {
     }
 
     /** Jackson's complaint about NaN, Infinity and their signed forms, which strict JSON does not have. */
-    private static final java.util.regex.Pattern NON_NUMERIC =
-            java.util.regex.Pattern.compile("^Non-standard token '([^']*)'.*ALLOW_NON_NUMERIC_NUMBERS");
+    private static final Pattern NON_NUMERIC =
+            Pattern.compile("^Non-standard token '([^']*)'.*ALLOW_NON_NUMERIC_NUMBERS");
 
     /** The dotted key path of the parser's position ({@code training.etaPlus}, {@code vertices[2]}), or "". */
     private static String path(JsonStreamContext ctx) {
-        java.util.Deque<String> parts = new java.util.ArrayDeque<>();
+        Deque<String> parts = new ArrayDeque<>();
         for (JsonStreamContext c = ctx; c != null && !c.inRoot(); c = c.getParent()) {
             if (c.inObject() && c.getCurrentName() != null) {
                 parts.push("." + c.getCurrentName());

@@ -165,7 +165,7 @@ public final class JsonObjectReader {
         return choice(v, path(key), type);
     }
 
-    /** An array of labels of {@code type}, in order (repeats and emptiness are the caller's rules); null when absent. */
+    /** An array of labels of {@code type}, in order (repeats and emptiness are for the caller); null when absent. */
     public <E extends Enum<E> & Labeled> List<E> choices(String key, Class<E> type) {
         List<JsonNode> v = array(key);
         if (v == null) {
@@ -247,7 +247,8 @@ public final class JsonObjectReader {
             if (!v.canConvertToLong()) {
                 boolean negative = v.bigIntegerValue().signum() < 0;
                 throw new InvalidValueException(where, (negative ? "is too small" : "is too large")
-                        + ": must be an integer in [" + Long.MIN_VALUE + ", " + Long.MAX_VALUE + "], got " + v.asText());
+                        + ": must be an integer in [" + Long.MIN_VALUE + ", " + Long.MAX_VALUE + "], got "
+                        + v.asText());
             }
             return v.asLong();
         }
