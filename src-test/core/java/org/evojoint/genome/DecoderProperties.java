@@ -11,7 +11,6 @@ import org.evojoint.config.TrainingConfig;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Topology;
 import org.evojoint.random.Rng;
-import org.evojoint.testing.EvolutionConfigs;
 
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
@@ -188,20 +187,20 @@ class DecoderProperties {
                 Arbitraries.integers().between(0, 500), Arbitraries.of(Activation.class),
                 Arbitraries.of(Activation.class))
                 .as((hidden, conn, on, acts, bits, minEpochs, ha, oa) -> {
-                    EvolutionConfigs e = EvolutionConfigs.defaults();
-                    e.maxHidden = hidden;
-                    e.connectivity = conn;
-                    e.evolveLinks = on.get(0);
-                    e.evolveHidden = on.get(1);
-                    e.evolveEpochs = on.get(2);
-                    e.evolveInitialStep = on.get(3);
-                    e.evolveActivations = on.get(4);
-                    e.evolveTemplates = on.get(5);
-                    e.activations = acts;
-                    e.epochBits = bits;
-                    e.minEpochs = minEpochs;
-                    e.hiddenActivation = ha;
-                    e.outputActivation = oa;
+                    EvolutionConfig.Builder e = EvolutionConfig.builder();
+                    e.maxHidden(hidden);
+                    e.connectivity(conn);
+                    e.evolveLinks(on.get(0));
+                    e.evolveHidden(on.get(1));
+                    e.evolveEpochs(on.get(2));
+                    e.evolveInitialStep(on.get(3));
+                    e.evolveActivations(on.get(4));
+                    e.evolveTemplates(on.get(5));
+                    e.activations(acts);
+                    e.epochBits(bits);
+                    e.minEpochs(minEpochs);
+                    e.hiddenActivation(ha);
+                    e.outputActivation(oa);
                     return new GenomeLayout(4, 4, e.build(), TrainingConfig.DEFAULT);
                 });
     }

@@ -11,7 +11,6 @@ import org.evojoint.config.TrainingConfig;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Topology;
 import org.evojoint.random.Rng;
-import org.evojoint.testing.EvolutionConfigs;
 import org.junit.jupiter.api.Test;
 
 /** Genome lengths by hand, gene decoding rules, and the fully connected and empty initial genomes. */
@@ -24,23 +23,23 @@ class GenomeLayoutTest {
         // N = 28 nodes; gmlp: node j (4..27) has j possible sources, 4 + 5 + ... + 27 = 372 links;
         // 20 one-bit hidden markers; a 9-bit epoch gene
         assertThat(layout(EvolutionConfig.DEFAULT).length()).isEqualTo(9 + 372 + 20);
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.connectivity = Connectivity.LAYERED;
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.connectivity(Connectivity.LAYERED);
         // layered: 4 x 20 input-hidden + 20 x 4 hidden-output
         assertThat(layout(e.build()).length()).isEqualTo(9 + 160 + 20);
     }
 
     @Test
     void everythingEvolvingAddsStepTemplatesAndNeuronGenes() {
-        EvolutionConfigs e = allOn(20, ALL);
+        EvolutionConfig.Builder e = allOn(20, ALL);
         // 9 epoch + 8 step + 3 x 6 gains + 372 links + 20 hidden x 2 bits (4 values: marker + 3) + 4 outputs x 2
         assertThat(layout(e.build()).length()).isEqualTo(9 + 8 + 18 + 372 + 40 + 8);
-        e.connectivity = Connectivity.LAYERED;
+        e.connectivity(Connectivity.LAYERED);
         assertThat(layout(e.build()).length()).isEqualTo(9 + 8 + 18 + 160 + 40 + 8);
-        e.activations = List.of(Activation.TANH, Activation.IDENTITY);
+        e.activations(List.of(Activation.TANH, Activation.IDENTITY));
         // 2 templates: hidden 2 bits (3 values), outputs 1 bit, 12 gain bits
         assertThat(layout(e.build()).length()).isEqualTo(9 + 8 + 12 + 160 + 40 + 4);
-        e.evolveHidden = false;
+        e.evolveHidden(false);
         // without markers, a hidden gene only picks one of the 2 templates
         assertThat(layout(e.build()).length()).isEqualTo(9 + 8 + 12 + 160 + 20 + 4);
     }
@@ -51,20 +50,20 @@ class GenomeLayoutTest {
             for (Connectivity conn : Connectivity.values()) {
                 for (int k = 1; k <= 3; k++) {
                     for (int mask = 0; mask < 64; mask++) {
-                        EvolutionConfigs e = EvolutionConfigs.defaults();
-                        e.maxHidden = h;
-                        e.connectivity = conn;
-                        e.activations = ALL.subList(0, k);
-                        e.epochBits = 5;
-                        e.evolveLinks = (mask & 1) != 0;
-                        e.evolveHidden = (mask & 2) != 0;
-                        e.evolveEpochs = (mask & 4) != 0;
-                        e.evolveInitialStep = (mask & 8) != 0;
-                        e.evolveActivations = (mask & 16) != 0;
-                        e.evolveTemplates = (mask & 32) != 0;
+                        EvolutionConfig.Builder e = EvolutionConfig.builder();
+                        e.maxHidden(h);
+                        e.connectivity(conn);
+                        e.activations(ALL.subList(0, k));
+                        e.epochBits(5);
+                        e.evolveLinks((mask & 1) != 0);
+                        e.evolveHidden((mask & 2) != 0);
+                        e.evolveEpochs((mask & 4) != 0);
+                        e.evolveInitialStep((mask & 8) != 0);
+                        e.evolveActivations((mask & 16) != 0);
+                        e.evolveTemplates((mask & 32) != 0);
 
                         assertThat(layout(e.build()).length()).as("hidden %d, %s, %d templates, switches %s", h,
-                                conn, k, Integer.toBinaryString(mask)).isEqualTo(handCount(e));
+                                conn, k, Integer.toBinaryString(mask)).isEqualTo(handCount(e.build()));
                     }
                 }
             }
@@ -72,10 +71,10 @@ class GenomeLayoutTest {
     }
 
     /** The genome length counted from the definition, with no reference to GenomeLayout. */
-    private static int handCount(EvolutionConfigs e) {
-        int h = e.maxHidden, k = e.activations.size(), n = 4 + h + 4;
+    private static int handCount(EvolutionConfig e) {
+        int h = e.maxHidden(), k = e.activations().size(), n = 4 + h + 4;
         int links;
-        if (e.connectivity == Connectivity.LAYERED) {
+        if (e.connectivity() == Connectivity.LAYERED) {
             links = h == 0 ? 4 * 4 : 4 * h + h * 4;
         } else {
             links = 0;
@@ -84,20 +83,20 @@ class GenomeLayoutTest {
             }
         }
         int bits = 0;
-        if (e.evolveEpochs) {
-            bits += e.epochBits;
+        if (e.evolveEpochs()) {
+            bits += e.epochBits();
         }
-        if (e.evolveInitialStep) {
+        if (e.evolveInitialStep()) {
             bits += 8;
         }
-        if (e.evolveTemplates) {
+        if (e.evolveTemplates()) {
             bits += 6 * k;
         }
-        if (e.evolveLinks) {
+        if (e.evolveLinks()) {
             bits += links;
         }
-        int hiddenGene = e.evolveActivations ? (e.evolveHidden ? ceilLog2(k + 1) : ceilLog2(k)) : (e.evolveHidden ? 1 : 0);
-        int outputGene = e.evolveActivations ? ceilLog2(k) : 0;
+        int hiddenGene = e.evolveActivations() ? (e.evolveHidden() ? ceilLog2(k + 1) : ceilLog2(k)) : (e.evolveHidden() ? 1 : 0);
+        int outputGene = e.evolveActivations() ? ceilLog2(k) : 0;
         return bits + h * hiddenGene + 4 * outputGene;
     }
 
@@ -111,7 +110,7 @@ class GenomeLayoutTest {
 
     @Test
     void epochsDecodeToTheRangeRoundedToNearest() {
-        EvolutionConfigs e = EvolutionConfigs.defaults(); // min 1, max 500, 9 bits
+        EvolutionConfig.Builder e = EvolutionConfig.builder(); // min 1, max 500, 9 bits
         GenomeLayout l = layout(e.build());
         // by hand: 1 + round(v * 499 / 511)
         assertThat(epochs(l, 9, 0)).isEqualTo(1);
@@ -126,8 +125,8 @@ class GenomeLayoutTest {
             assertThat(ep).isBetween(1, 500).isGreaterThanOrEqualTo(prev);
             prev = ep;
         }
-        e.minEpochs = 20;
-        e.epochBits = 2;
+        e.minEpochs(20);
+        e.epochBits(2);
         GenomeLayout small = new GenomeLayout(4, 4, e.build(), training(30));
         // 20 + round(v * 10 / 3): 20, 23 (3.33), 27 (6.67), 30
         assertThat(List.of(epochs(small, 2, 0), epochs(small, 2, 1), epochs(small, 2, 2), epochs(small, 2, 3)))
@@ -136,8 +135,8 @@ class GenomeLayoutTest {
 
     @Test
     void epochsAreFixedWhenTheyDoNotEvolve() {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.evolveEpochs = false;
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.evolveEpochs(false);
         GenomeLayout l = new GenomeLayout(4, 4, e.build(), training(123));
 
         assertThat(l.epochs(l.random(Rng.seeded(1), 0.5))).isEqualTo(123);
@@ -145,10 +144,10 @@ class GenomeLayoutTest {
 
     @Test
     void initialStepDecodesLogarithmicallyFromOneThousandthToOne() {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.evolveInitialStep = true;
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.evolveInitialStep(true);
         GenomeLayout l = layout(e.build());
-        int at = e.epochBits; // after the epoch gene
+        int at = e.build().epochBits(); // after the epoch gene
 
         assertThat(step(l, at, 0)).isCloseTo(1e-3, within(1e-18));
         assertThat(step(l, at, 85)).isCloseTo(1e-2, within(1e-17));
@@ -160,16 +159,16 @@ class GenomeLayoutTest {
             assertThat(s).isBetween(1e-3, 1.0).isGreaterThan(prev);
             prev = s;
         }
-        e.evolveInitialStep = false;
+        e.evolveInitialStep(false);
         GenomeLayout fixed = layout(e.build());
         assertThat(fixed.initialStep(fixed.random(Rng.seeded(2), 0.5))).isEqualTo(0.1);
     }
 
     @Test
     void gainsDecodeLogarithmicallyFromAQuarterToFourPerTemplate() {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.evolveEpochs = false;
-        e.evolveTemplates = true;
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.evolveEpochs(false);
+        e.evolveTemplates(true);
         GenomeLayout l = layout(e.build());
         BitGenome.Builder b = BitGenome.builder(l.length());
         b.setBits(0, 6, 0);   // logistic
@@ -208,7 +207,7 @@ class GenomeLayoutTest {
 
     @Test
     void neuronGenesWithTwoTemplatesAndWithoutMarkers() {
-        EvolutionConfigs e = allOn(2, List.of(Activation.TANH, Activation.IDENTITY));
+        EvolutionConfig.Builder e = allOn(2, List.of(Activation.TANH, Activation.IDENTITY));
         GenomeLayout l = layout(e.build());
         assertThat(activation(l, 4, 0)).isNull();
         assertThat(activation(l, 4, 1)).isEqualTo(Activation.TANH);
@@ -218,8 +217,8 @@ class GenomeLayoutTest {
         assertThat(activation(l, 6, 0)).isEqualTo(Activation.TANH);
         assertThat(activation(l, 6, 1)).isEqualTo(Activation.IDENTITY);
 
-        e.evolveHidden = false;
-        e.activations = ALL;
+        e.evolveHidden(false);
+        e.activations(ALL);
         GenomeLayout noMarkers = layout(e.build());
         // every hidden node is expressed: v mod 3
         assertThat(activation(noMarkers, 4, 0)).isEqualTo(Activation.LOGISTIC);
@@ -229,10 +228,10 @@ class GenomeLayoutTest {
 
     @Test
     void withoutEvolvedActivationsTheMarkerBitExpressesTheConfiguredFunction() {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.maxHidden = 2;
-        e.hiddenActivation = Activation.TANH;
-        e.outputActivation = Activation.LOGISTIC;
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.maxHidden(2);
+        e.hiddenActivation(Activation.TANH);
+        e.outputActivation(Activation.LOGISTIC);
         GenomeLayout l = layout(e.build());
 
         assertThat(l.nodeGeneBits(4)).isEqualTo(1);
@@ -240,7 +239,7 @@ class GenomeLayoutTest {
         assertThat(activation(l, 4, 1)).isEqualTo(Activation.TANH);
         assertThat(l.nodeGeneStart(6)).isEqualTo(-1);
         assertThat(l.activation(BitGenome.zeros(l.length()), 6)).isEqualTo(Activation.LOGISTIC);
-        e.evolveHidden = false;
+        e.evolveHidden(false);
         GenomeLayout always = layout(e.build());
         assertThat(always.activation(BitGenome.zeros(always.length()), 4)).isEqualTo(Activation.TANH);
     }
@@ -249,9 +248,9 @@ class GenomeLayoutTest {
     void aSingleTemplateIsUsedByEveryNodeWhenActivationsEvolve() {
         // one template: its genes need 0 bits (outputs, and hidden nodes without markers) and decode to
         // template 0 (v = 0), not to the fixed hidden/output functions used when activations do not evolve
-        EvolutionConfigs e = allOn(2, List.of(Activation.TANH));
-        e.hiddenActivation = Activation.LOGISTIC;
-        e.outputActivation = Activation.IDENTITY;
+        EvolutionConfig.Builder e = allOn(2, List.of(Activation.TANH));
+        e.hiddenActivation(Activation.LOGISTIC);
+        e.outputActivation(Activation.IDENTITY);
         GenomeLayout l = layout(e.build());
         BitGenome zeros = BitGenome.zeros(l.length());
 
@@ -259,7 +258,7 @@ class GenomeLayoutTest {
         assertThat(activation(l, 4, 1)).isEqualTo(Activation.TANH);
         assertThat(l.activation(zeros, 6)).as("output").isEqualTo(Activation.TANH);
 
-        e.evolveHidden = false;
+        e.evolveHidden(false);
         GenomeLayout noMarkers = layout(e.build());
         assertThat(noMarkers.activation(BitGenome.zeros(noMarkers.length()), 4)).as("hidden").isEqualTo(Activation.TANH);
         assertThat(noMarkers.activation(BitGenome.zeros(noMarkers.length()), 6)).as("output").isEqualTo(Activation.TANH);
@@ -288,8 +287,8 @@ class GenomeLayoutTest {
 
     @Test
     void fullyConnectedLayeredGenomeHasOnlyAdjacentLayerLinks() {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.connectivity = Connectivity.LAYERED;
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.connectivity(Connectivity.LAYERED);
         GenomeLayout l = layout(e.build());
 
         Topology t = Decoder.decode(l, l.random(Rng.seeded(4), 1.0)).topology();
@@ -307,10 +306,10 @@ class GenomeLayoutTest {
         for (int h : new int[] {1, 3, 7, 20}) {
             for (Connectivity conn : Connectivity.values()) {
                 for (int layers = 1; layers <= Math.min(h, 5); layers++) {
-                    EvolutionConfigs e = EvolutionConfigs.defaults();
-                    e.maxHidden = h;
-                    e.connectivity = conn;
-                    e.hiddenLayers = layers;
+                    EvolutionConfig.Builder e = EvolutionConfig.builder();
+                    e.maxHidden(h);
+                    e.connectivity(conn);
+                    e.hiddenLayers(layers);
                     GenomeLayout l = layout(e.build());
                     // layer sizes by hand: hidden node k is in layer floor(k layers / h), layers as equal as can be
                     int[] size = new int[layers + 2];
@@ -342,15 +341,15 @@ class GenomeLayoutTest {
 
     @Test
     void zeroHiddenLayersLeavesTheGenomeUndivided() {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
         assertThat(e.build().effectiveHiddenLayers()).isEqualTo(20);
         Topology t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
         // every hidden node feeds the next: 20 hidden levels, then outputs feeding outputs
         assertThat(depth(t)).isEqualTo(20 + 4);
-        e.connectivity = Connectivity.LAYERED;
+        e.connectivity(Connectivity.LAYERED);
         assertThat(e.build().effectiveHiddenLayers()).isEqualTo(1);
-        e.connectivity = Connectivity.GMLP;
-        e.hiddenLayers = 20;
+        e.connectivity(Connectivity.GMLP);
+        e.hiddenLayers(20);
         t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
         assertThat(depth(t)).as("20 layers of one node, no output-to-output links").isEqualTo(21);
         assertThat(t.linkCount()).isEqualTo(372 - 6);
@@ -372,8 +371,8 @@ class GenomeLayoutTest {
     @Test
     void densityZeroGivesNoHiddenNodes() {
         for (Connectivity conn : Connectivity.values()) {
-            EvolutionConfigs e = EvolutionConfigs.defaults();
-            e.connectivity = conn;
+            EvolutionConfig.Builder e = EvolutionConfig.builder();
+            e.connectivity(conn);
             GenomeLayout l = layout(e.build());
 
             Phenotype ph = Decoder.decode(l, l.random(Rng.seeded(5), 0.0));
@@ -383,13 +382,13 @@ class GenomeLayoutTest {
         }
     }
 
-    private static EvolutionConfigs allOn(int hidden, List<Activation> templates) {
-        EvolutionConfigs e = EvolutionConfigs.defaults();
-        e.maxHidden = hidden;
-        e.evolveInitialStep = true;
-        e.evolveActivations = true;
-        e.evolveTemplates = true;
-        e.activations = templates;
+    private static EvolutionConfig.Builder allOn(int hidden, List<Activation> templates) {
+        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        e.maxHidden(hidden);
+        e.evolveInitialStep(true);
+        e.evolveActivations(true);
+        e.evolveTemplates(true);
+        e.activations(templates);
         return e;
     }
 

@@ -8,8 +8,8 @@ import org.evojoint.config.EvolutionConfig;
 import org.evojoint.network.Activation;
 
 /**
- * Mutable fields for {@link EvolutionConfig}s, starting from the defaults, for tests that change several keys in
- * loops ({@link EvolutionConfig.Builder} is the fluent equivalent).
+ * Readable mutable fields for {@link EvolutionConfig}s, starting from the defaults, for generators that set one key
+ * from another ({@code tournamentSize} from {@code population}); {@link EvolutionConfig.Builder} is for the rest.
  */
 public final class EvolutionConfigs {
 
