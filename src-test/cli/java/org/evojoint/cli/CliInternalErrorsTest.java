@@ -122,6 +122,16 @@ class CliInternalErrorsTest {
     }
 
     @Test
+    void aThreadDyingOfABugSaysSoInOneLine() {
+        StringWriter err = new StringWriter();
+
+        Main.uncaught(new PrintWriter(err), new Thread("worker-3"), new IllegalStateException("lost"), false);
+
+        assertThat(err.toString()).isEqualTo("evojoint: in thread worker-3: internal error:"
+                + " java.lang.IllegalStateException: lost (run with --debug for the stack trace)" + System.lineSeparator());
+    }
+
+    @Test
     void rootHelpListsDebugAndTheExitCodes() {
         CliRun r = CliRun.of("--help");
 
