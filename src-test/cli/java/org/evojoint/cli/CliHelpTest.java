@@ -61,6 +61,9 @@ class CliHelpTest {
             assertThat(lines).as(name).isNotEmpty();
             for (int i = 0; i + 1 < lines.size(); i++) {
                 String line = lines.get(i), next = lines.get(i + 1).stripLeading();
+                // picocli also breaks after the dot of a key such as training.hidden: no sentence starts lowercase
+                assertThat(line.endsWith(".") && !next.isEmpty() && Character.isLowerCase(next.charAt(0)))
+                        .as("%s: \"%s\" is broken before \"%s\"", name, line, next).isFalse();
                 if (line.isBlank() || line.startsWith(" ") || next.isEmpty() || line.matches(".*[.:)]$")) { // examples are indented
                     continue;
                 }

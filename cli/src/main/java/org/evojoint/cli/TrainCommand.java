@@ -27,9 +27,9 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code evojoint train CONFIG.json --out DIR}: RPROP training of one fixed topology. */
 @Command(name = "train", mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Train one fixed topology with RPROP: a layered all-to-all network with training.hidden"
-                + " hidden nodes, or the topology and initial weights of --net. Writes DIR/trained-net.json,"
-                + " DIR/training.csv (epoch,sse,mse) and DIR/config.json.")
+        description = "Train one fixed topology with RPROP: by default a layered all-to-all network whose hidden"
+                + " layer has as many nodes as training.hidden says, or else the topology and initial weights of"
+                + " --net. Writes DIR/trained-net.json, DIR/training.csv (epoch,sse,mse) and DIR/config.json.")
 final class TrainCommand implements Callable<Integer> {
 
     @Spec
