@@ -1,5 +1,8 @@
 package org.evojoint.dataset;
 
+import java.util.List;
+
+import org.evojoint.io.Labeled;
 import org.evojoint.quaternion.QuaternionArrays;
 import org.evojoint.quaternion.Vec3;
 
@@ -19,7 +22,7 @@ import org.evojoint.quaternion.Vec3;
  * {@code corrected} the output approximates {@code k s}, so {@code k = o s*} and the corrected orientation is
  * {@code k q} (which is {@code o} itself, up to sign, when {@code q} is its own swing).
  */
-public enum InputMode {
+public enum InputMode implements Labeled {
     /** The swing of {@code q} about the limb axis, on the hemisphere {@code w >= 0}; the default for new nets. */
     SWING("swing"),
     /** {@code q} unchanged: the paper's input; what a net file without {@code io.inputMode} means. */
@@ -38,18 +41,19 @@ public enum InputMode {
         this.label = label;
     }
 
+    @Override
     public String label() {
         return label;
     }
 
     /** The mode of this label, or null. */
     public static InputMode fromLabel(String label) {
-        for (InputMode m : values()) {
-            if (m.label.equals(label)) {
-                return m;
-            }
-        }
-        return null;
+        return Labeled.fromLabel(InputMode.class, label);
+    }
+
+    /** Every label, in declaration order. */
+    public static List<String> labels() {
+        return Labeled.labels(values());
     }
 
     /**

@@ -48,7 +48,7 @@ public final class GeneticAlgorithm {
 
     /** The per-bit mutation rate {@code evo} gives a genome of {@code length} bits. */
     public static double mutationRate(EvolutionConfig evo, int length) {
-        return Double.isNaN(evo.mutationRate()) ? (length == 0 ? 0 : 1.0 / length) : evo.mutationRate();
+        return evo.mutationRate().orElse(length == 0 ? 0 : 1.0 / length);
     }
 
     /** Creates and evaluates the initial population (generation 0). */
