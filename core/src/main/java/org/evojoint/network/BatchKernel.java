@@ -190,19 +190,20 @@ public final class BatchKernel {
     }
 
     /**
-     * {@code y = f(g y)}. The clamps are one-sided on purpose: {@link Activation#exp} only misbehaves for large
-     * negative arguments (its polynomial changes sign), which the logistic meets for large positive inputs and
-     * tanh for large negative ones; on the other side the exponential overflows to infinity and the formula gives
-     * the exact limit. One {@code Math.min} costs half of a two-sided clamp in a vectorised loop.
+     * {@code y = f(g y)}, one vectorised loop per node. The activations' clamps are one-sided on purpose:
+     * {@link Activation#exp} only misbehaves for large negative arguments (its polynomial changes sign), which the
+     * logistic meets for large positive inputs and tanh for large negative ones; on the other side the exponential
+     * grows until it overflows to infinity and the formula tends to its limit. One {@code Math.min} costs half of a
+     * two-sided clamp in a vectorised loop.
      */
     private static void activate(double[] y, int m, int kind, double g) {
         if (kind == 0) {
             for (int p = 0; p < m; p++) {
-                y[p] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g * y[p])));
+                y[p] = Activation.logistic(g * y[p]);
             }
         } else if (kind == 1) {
             for (int p = 0; p < m; p++) {
-                y[p] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g * y[p])));
+                y[p] = Activation.tanh(g * y[p]);
             }
         } else if (g != 1) {
             for (int p = 0; p < m; p++) {

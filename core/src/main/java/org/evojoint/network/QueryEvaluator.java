@@ -147,11 +147,11 @@ public final class QueryEvaluator {
         double[] g = gain;
         if (kind == 0) {
             for (int s = s0; s < s1; s++) {
-                v[s] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g[s] * v[s])));
+                v[s] = Activation.logistic(g[s] * v[s]);
             }
         } else if (kind == 1) {
             for (int s = s0; s < s1; s++) {
-                v[s] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g[s] * v[s])));
+                v[s] = Activation.tanh(g[s] * v[s]);
             }
         } else if (!unitGain) {
             for (int s = s0; s < s1; s++) {
