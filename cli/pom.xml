@@ -36,11 +36,12 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
       </resource>
-      <!-- the regular sample, for 'evojoint bench' wherever it runs -->
+      <!-- the regular sample and the irregular sample's net, for 'evojoint bench' wherever it runs -->
       <resource>
         <directory>${project.basedir}/../samples</directory>
         <includes>
           <include>regular-cone-20.json</include>
+          <include>nets/irregular-shoulder.net.json</include>
         </includes>
         <targetPath>org/evojoint/cli/samples</targetPath>
       </resource>

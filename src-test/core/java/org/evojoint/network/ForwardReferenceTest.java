@@ -68,6 +68,36 @@ class ForwardReferenceTest {
         }
     }
 
+    @ParameterizedTest(name = "{0}")
+    @ValueSource(strings = {"complete", "layered", "sparse chain"})
+    void queryEvaluatorEqualsTheBatchKernelOnGmlpsAndLayeredNets(String kind) {
+        // a complete GMLP (every node's sources one run, the last one the node before), a layered net (levels of
+        // twenty), and a chain with links dropped (several runs, last links from the node before or not)
+        Rng rng = Rng.seeded(kind.hashCode());
+        Topology t = switch (kind) {
+            case "complete" -> Topology.complete(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
+            case "layered" -> Topology.layered(4, 20, 4, Activation.TANH, Activation.IDENTITY);
+            default -> Nets.randomTopology(rng, 20, 0.4, false);
+        };
+        Network net = Network.of(t, Nets.randomParams(t, 2.0, rng));
+        int n = 500;
+        PatternSet set = Nets.randomPatterns(n, rng);
+        double[][] out = net.forward(set.inputs(), n);
+        QueryEvaluator q = net.newQuery();
+        double[] in = new double[4], res = new double[4];
+
+        for (int p = 0; p < n; p++) {
+            for (int c = 0; c < 4; c++) {
+                in[c] = set.inputs()[c][p];
+            }
+            q.evaluate(in, 0, res, 0);
+            for (int k = 0; k < 4; k++) {
+                assertThat(Double.doubleToRawLongBits(res[k])).as("%s, pattern %d output %d", kind, p, k)
+                        .isEqualTo(Double.doubleToRawLongBits(out[k][p]));
+            }
+        }
+    }
+
     @ParameterizedTest(name = "{0} patterns")
     @ValueSource(ints = {1, 5, 127, 128, 129, 256, 300})
     void sseIsTheSseOfTheForwardOutputs(int n) {

@@ -3,12 +3,8 @@ package org.evojoint.bench;
 import java.util.concurrent.TimeUnit;
 
 import org.evojoint.dataset.PatternSet;
-import org.evojoint.dataset.SamplerSpec;
-import org.evojoint.network.Activation;
 import org.evojoint.network.BatchKernel;
-import org.evojoint.network.Topology;
-import org.evojoint.quaternion.Vec3;
-import org.evojoint.random.Rng;
+import org.evojoint.training.WorkloadW1;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -21,8 +17,9 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
- * One full-batch gradient epoch of workload W1 (performance.md): 4-20-4 logistic/linear, fully connected with
- * biases (184 parameters), 2000 patterns. CUPS = 184 * 2000 / (seconds per epoch).
+ * Workload W1 ({@link WorkloadW1}, as {@code evojoint bench} runs it): one full-batch gradient epoch and one
+ * forward epoch at its initial weights, and one whole training run. CUPS = 184 * 2000 / (seconds per epoch), or
+ * {@link WorkloadW1#connectionUpdates()} / (seconds per run).
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
@@ -32,30 +29,17 @@ import org.openjdk.jmh.annotations.Warmup;
 @Fork(value = 1, jvmArgsAppend = "-XX:ObjectAlignmentInBytes=64") // as the launcher runs it (docs/performance.md)
 public class TrainingBench {
 
+    WorkloadW1 w1;
     PatternSet data;
-    Topology topology;
     BatchKernel kernel;
     double[] params, grad;
 
     @Setup
     public void setup() {
-        Rng rng = Rng.seeded(42);
-        PatternSet.Builder b = new PatternSet.Builder(2000);
-        double[] q = new double[4], t = new double[4];
-        for (int i = 0; i < 2000; i++) {
-            new SamplerSpec.Uniform().sample(rng, Vec3.Y, q);
-            for (int c = 0; c < 4; c++) {
-                t[c] = Math.sin(3 * q[c] + c);
-            }
-            b.add(q, t, true);
-        }
-        data = b.build();
-        topology = Topology.layered(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
-        kernel = new BatchKernel(topology);
-        params = new double[topology.parameterCount()];
-        for (int i = 0; i < params.length; i++) {
-            params[i] = rng.nextDouble(-0.5, 0.5);
-        }
+        w1 = WorkloadW1.create();
+        data = w1.data();
+        kernel = new BatchKernel(w1.topology());
+        params = w1.initialWeights();
         grad = new double[params.length];
     }
 
@@ -67,5 +51,11 @@ public class TrainingBench {
     @Benchmark
     public double forwardEpoch() {
         return kernel.sse(params, data);
+    }
+
+    @Benchmark
+    @OutputTimeUnit(TimeUnit.MILLISECONDS)
+    public Object trainingRun() {
+        return w1.train();
     }
 }

@@ -16,6 +16,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.config.ConfigReader;
+import org.evojoint.config.ConstraintConfig;
 import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
@@ -37,19 +38,33 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code evojoint bench}: the project's performance figures, measured against the targets. */
 @Command(name = "bench", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Measure (a) single-thread training throughput in CUPS on workload W1, (b) nanoseconds",
-            "per single correction query, network against the exact polygon correction for 8, 16, 32 and 64",
-            "vertices, and (c) the wall time of the Table I evolution on the regular 20-degree sample, all cores.",
-            "Targets: (a) >= 2.0e9 CUPS, (b) <= 200 ns per network query, (c) <= 60 s."})
+        description = {"Measure (a) single-thread training throughput in CUPS on workload W1; (b) batch corrections "
+            + "per second on one core, the network (batch kernel over tiles, then normalise and apply each output) "
+            + "against the exact correction of its constraint on the same orientations, uniform random rotations and "
+            + "swings; (c) single-query latency of the network, the full 4-20-4 GMLP and a layered 4-20-4 against the "
+            + "exact correction (and, for reference, exact corrections of star polygons of 8, 32 and 64 vertices); "
+            + "and (d) the wall time of the Table I evolution on the regular 20-degree sample, all cores. The network "
+            + "is the bundled irregular sample's Table I GMLP unless --net names another.",
+            "Targets: (a) >= 2.0e9 CUPS; (b) >= 1e7 network corrections/s and >= 4 times the exact correction's "
+            + "rate; (c) a GMLP query no slower than the exact correction, the layered one at most half of it; "
+            + "(d) <= 60 s. Ratios come from one run, side by side: compare them rather than absolute figures "
+            + "across runs."})
 final class BenchCommand implements Callable<Integer> {
 
-    static final double CUPS_TARGET = 2.0e9, QUERY_TARGET_NS = 200, EVOLUTION_TARGET_S = 60;
+    static final double CUPS_TARGET = 2.0e9, EVOLUTION_TARGET_S = 60;
+    /** Batch targets: network corrections per second, and their ratio to the exact correction's. */
+    static final double BATCH_TARGET_PER_S = 1e7, BATCH_TARGET_RATIO = 4;
+    /** Latency targets, as ratios to the exact correction's: a GMLP query, and a layered network's. */
+    static final double GMLP_TARGET_RATIO = 1, LAYERED_TARGET_RATIO = 0.5;
+    static final List<String> PARTS = List.of("training", "batch", "query", "evolution");
+    /** The default network: the irregular sample's Table I GMLP, bundled with the tool. */
+    static final String SAMPLE_NET = "samples/nets/irregular-shoulder.net.json";
 
     @Spec
     CommandSpec spec;
 
     @Option(names = "--only", split = ",", paramLabel = "PART",
-            description = "Run only these parts: training, query, evolution (default: all).")
+            description = "Run only these parts: training, batch, query, evolution (default: all).")
     List<String> only;
 
     @Option(names = "--repetitions", paramLabel = "N", defaultValue = "5",
@@ -57,7 +72,8 @@ final class BenchCommand implements Callable<Integer> {
     int repetitions;
 
     @Option(names = "--net", paramLabel = "NET.json",
-            description = "Network for the query benchmark (default: a layered 4-20-4 network and the full 4-20-4 GMLP).")
+            description = "Net file for the batch and query benchmarks, compared with the exact correction of its "
+                    + "constraint (default: the irregular sample's net, " + SAMPLE_NET + ").")
     Path net;
 
     @Option(names = "--json", description = "Print the results as JSON.")
@@ -65,10 +81,11 @@ final class BenchCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        List<String> parts = only == null ? List.of("training", "query", "evolution") : only;
+        List<String> parts = only == null ? PARTS : only;
         for (String p : parts) {
-            if (!List.of("training", "query", "evolution").contains(p)) {
-                throw new CliException(ExitCodes.USAGE, "--only takes training, query and evolution, got '" + p + "'");
+            if (!PARTS.contains(p)) {
+                throw new CliException(ExitCodes.USAGE, "--only takes " + String.join(", ", PARTS) + ", got '" + p
+                        + "'");
             }
         }
         if (repetitions < 1) {
@@ -80,6 +97,7 @@ final class BenchCommand implements Callable<Integer> {
         if (!json) {
             out.println("machine: " + Benchmarks.machine());
         }
+        NetFile subject = parts.contains("batch") || parts.contains("query") ? subject() : null;
         if (parts.contains("training")) {
             progress(err, "training throughput (W1, one thread)...");
             double[] cups = Benchmarks.w1Cups(repetitions);
@@ -93,9 +111,13 @@ final class BenchCommand implements Callable<Integer> {
                         verdict(cups[0] >= CUPS_TARGET));
             }
         }
+        if (parts.contains("batch")) {
+            progress(err, "batch corrections, network against exact, one thread...");
+            batch(out, result.putObject("batch"), subject);
+        }
         if (parts.contains("query")) {
             progress(err, "single correction queries...");
-            query(out, result.putObject("query"));
+            query(out, result.putObject("query"), subject);
         }
         if (parts.contains("evolution")) {
             progress(err, "Table I evolution on the regular 20-degree sample (50 generations x 20)...");
@@ -107,39 +129,102 @@ final class BenchCommand implements Callable<Integer> {
         return ExitCodes.OK;
     }
 
-    private void query(PrintWriter out, ObjectNode o) {
-        double[][] qs = Benchmarks.queries(1024);
-        var nets = o.putArray("networks");
+    /** The net under test: --net, or the bundled sample. */
+    private NetFile subject() {
         if (net != null) {
-            queryNetwork(out, nets, net.toString(), NetFile.read(net).network(), qs);
-        } else {
-            queryNetwork(out, nets, "layered 4-20-4", layered(), qs);
-            queryNetwork(out, nets, "full 4-20-4 GMLP (Table I genome, all links)", fullGmlp(), qs);
+            return NetFile.read(net);
         }
-        var exact = o.putObject("exactPolygonNanos");
-        for (int n : new int[] {8, 16, 32, 64}) {
-            Joint joint = new Joint(Limb.along(Vec3.Y), Benchmarks.polygon(n));
-            double ns = Benchmarks.exactQueryNanos(joint, qs, repetitions);
-            exact.put(Integer.toString(n), ns);
+        try {
+            return NetFile.fromJson(Json.parse(resource(SAMPLE_NET)), Path.of(SAMPLE_NET));
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IllegalStateException("the bundled " + SAMPLE_NET + " is not JSON: " + Json.describe(e), e);
+        }
+    }
+
+    private String subjectName() {
+        return net != null ? net.toString() : SAMPLE_NET;
+    }
+
+    private static String describe(ConstraintConfig c) {
+        return c instanceof ConstraintConfig.Polygon p ? p.vertices().size() + "-vertex polygon" : "cone";
+    }
+
+    private void batch(PrintWriter out, ObjectNode o, NetFile subject) {
+        Network network = subject.network();
+        Joint joint = subject.joint();
+        o.put("network", subjectName());
+        o.put("constraint", describe(subject.constraint()));
+        o.put("orientationsPerBatch", Benchmarks.BATCH);
+        o.put("targetPerSecond", BATCH_TARGET_PER_S);
+        o.put("targetRatio", BATCH_TARGET_RATIO);
+        if (!json) {
+            out.printf(Locale.ROOT, "(b) batch corrections of %d orientations, one thread: %s (%d hidden, %d links)"
+                    + " against the exact %s correction%n", Benchmarks.BATCH, subjectName(),
+                    network.topology().hiddenCount(), network.topology().linkCount(), describe(subject.constraint()));
+        }
+        for (boolean twist : new boolean[] {true, false}) {
+            double[][] qs = Benchmarks.orientations(Benchmarks.BATCH, twist, subject.limbAxis());
+            // side by side: network, exact, network again, and the network's figure the geometric mean of its two, so
+            // that a drift of the machine's pace during the three affects the ratio least
+            double netA = Benchmarks.networkBatchPerSecond(network, qs, repetitions);
+            double exact = Benchmarks.exactBatchPerSecond(joint, qs, repetitions);
+            double netB = Benchmarks.networkBatchPerSecond(network, qs, repetitions);
+            double perSecond = Math.sqrt(netA * netB), ratio = perSecond / exact;
+            String kind = twist ? "uniform rotations (with twist)" : "swings";
+            ObjectNode k = o.putObject(twist ? "uniform" : "swings");
+            k.put("networkPerSecond", perSecond);
+            k.put("exactPerSecond", exact);
+            k.put("ratio", ratio);
             if (!json) {
-                out.printf(Locale.ROOT, "    exact polygon correction, %2d vertices: %.1f ns%n", n, ns);
+                out.printf(Locale.ROOT, "    %-30s network %.3g/s (%.1f ns each), exact %.3g/s (%.1f ns): %.2f times"
+                                + "   target >= %.0e/s and >= %.0f times  %s%n", kind, perSecond, 1e9 / perSecond, exact,
+                        1e9 / exact, ratio, BATCH_TARGET_PER_S, BATCH_TARGET_RATIO,
+                        verdict(perSecond >= BATCH_TARGET_PER_S && ratio >= BATCH_TARGET_RATIO));
             }
         }
     }
 
+    private void query(PrintWriter out, ObjectNode o, NetFile subject) {
+        double[][] qs = Benchmarks.queries(1024, subject.limbAxis());
+        double exact = Benchmarks.exactQueryNanos(subject.joint(), qs, repetitions);
+        o.put("exactNanos", exact);
+        o.put("constraint", describe(subject.constraint()));
+        if (!json) {
+            out.printf(Locale.ROOT, "(c) single correction query, swings: exact %s correction (%s): %.1f ns%n",
+                    describe(subject.constraint()), subjectName(), exact);
+        }
+        var nets = o.putArray("networks");
+        queryNetwork(out, nets, subjectName(), subject.network(), qs, exact, GMLP_TARGET_RATIO);
+        queryNetwork(out, nets, "full 4-20-4 GMLP (Table I genome, all links)", fullGmlp(), qs, exact,
+                GMLP_TARGET_RATIO);
+        queryNetwork(out, nets, "layered 4-20-4", layered(), qs, exact, LAYERED_TARGET_RATIO);
+        var sweep = o.putObject("exactStarPolygonNanos");
+        StringBuilder line = new StringBuilder("    for reference, exact corrections of star polygons:");
+        for (int n : new int[] {8, 32, 64}) {
+            Joint joint = new Joint(Limb.along(Vec3.Y), Benchmarks.polygon(n));
+            double ns = Benchmarks.exactQueryNanos(joint, Benchmarks.queries(1024, Vec3.Y), repetitions);
+            sweep.put(Integer.toString(n), ns);
+            line.append(String.format(Locale.ROOT, " %d vertices %.1f ns,", n, ns));
+        }
+        if (!json) {
+            out.println(line.substring(0, line.length() - 1));
+        }
+    }
+
     private void queryNetwork(PrintWriter out, com.fasterxml.jackson.databind.node.ArrayNode nets, String name,
-                              Network network, double[][] qs) {
+                              Network network, double[][] qs, double exactNanos, double targetRatio) {
         double ns = Benchmarks.networkQueryNanos(network, qs, repetitions);
         ObjectNode n = nets.addObject();
         n.put("network", name);
         n.put("hidden", network.topology().hiddenCount());
         n.put("links", network.topology().linkCount());
         n.put("nanos", ns);
-        n.put("target", QUERY_TARGET_NS);
+        n.put("ratio", ns / exactNanos);
+        n.put("targetRatio", targetRatio);
         if (!json) {
-            out.printf(Locale.ROOT, "(b) network correction query, %s (%d hidden, %d links): %.1f ns   target <= %.0f ns  %s%n",
-                    name, network.topology().hiddenCount(), network.topology().linkCount(), ns, QUERY_TARGET_NS,
-                    verdict(ns <= QUERY_TARGET_NS));
+            out.printf(Locale.ROOT, "    network %s (%d hidden, %d links): %.1f ns, %.2f of the exact   target <= %.1f"
+                            + "  %s%n", name, network.topology().hiddenCount(), network.topology().linkCount(), ns,
+                    ns / exactNanos, targetRatio, verdict(ns <= targetRatio * exactNanos));
         }
     }
 
@@ -163,7 +248,7 @@ final class BenchCommand implements Callable<Integer> {
             o.put("testMeanPythagorean", pyth);
             o.put("target", EVOLUTION_TARGET_S);
             if (!json) {
-                out.printf(Locale.ROOT, "(c) Table I evolution, regular 20-degree sample, %d threads: %.1f s   target <= %.0f s  %s"
+                out.printf(Locale.ROOT, "(d) Table I evolution, regular 20-degree sample, %d threads: %.1f s   target <= %.0f s  %s"
                                 + "   (best net's mean Pythagorean test error %.4f)%n",
                         Runtime.getRuntime().availableProcessors(), seconds, EVOLUTION_TARGET_S,
                         verdict(seconds <= EVOLUTION_TARGET_S), pyth);

@@ -6,24 +6,16 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
-import org.evojoint.constraint.ConeConstraint;
 import org.evojoint.constraint.Joint;
-import org.evojoint.constraint.Limb;
 import org.evojoint.constraint.PolygonConstraint;
-import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.SamplerSpec;
-import org.evojoint.network.Activation;
+import org.evojoint.network.BatchKernel;
 import org.evojoint.network.Network;
 import org.evojoint.network.QueryEvaluator;
-import org.evojoint.network.Topology;
 import org.evojoint.quaternion.QuaternionArrays;
 import org.evojoint.quaternion.Vec3;
 import org.evojoint.random.Rng;
-import org.evojoint.training.RpropSettings;
-import org.evojoint.training.RpropVariant;
-import org.evojoint.training.StopMeasure;
-import org.evojoint.training.Trainer;
-import org.evojoint.training.WeightInit;
+import org.evojoint.training.WorkloadW1;
 
 /**
  * The measurements behind {@code evojoint bench}. Each reports the median of several timed repetitions after
@@ -34,46 +26,25 @@ final class Benchmarks {
     private Benchmarks() {
     }
 
-    /** Workload W1 of docs/performance.md: 4-20-4 fully connected, 184 parameters, 2000 patterns, 500 epochs. */
-    static final int W1_PATTERNS = 2000, W1_EPOCHS = 500;
-
-    static PatternSet w1Data() {
-        Rng rng = Rng.seeded(2024);
-        Joint joint = new Joint(Limb.along(Vec3.Y), ConeConstraint.ofDegrees(Vec3.Y, 20));
-        Joint.Corrector c = joint.newCorrector();
-        PatternSet.Builder b = new PatternSet.Builder(W1_PATTERNS);
-        double[] q = new double[4], k = new double[4];
-        for (int i = 0; i < W1_PATTERNS; i++) {
-            new SamplerSpec.Uniform().sample(rng, Vec3.Y, q);
-            boolean valid = c.correction(q, 0, k, 0);
-            b.add(q, k, valid);
-        }
-        return b.build();
-    }
-
     /** Seconds of one W1 training run (single thread). */
-    static double w1Seconds(PatternSet data, Topology t, double[] init) {
-        Trainer trainer = new Trainer(RpropSettings.DEFAULT.withVariant(RpropVariant.IRPROP_MINUS), 0, StopMeasure.SSE);
+    static double w1Seconds(WorkloadW1 w1) {
         long t0 = System.nanoTime();
-        trainer.train(t, init, data, W1_EPOCHS, 0.1);
+        w1.train();
         return (System.nanoTime() - t0) / 1e9;
     }
 
-    /** Median training throughput on W1 in connection updates per second. */
+    /** Median training throughput on W1 in connection updates per second, and the median seconds per run. */
     static double[] w1Cups(int repetitions) {
-        PatternSet data = w1Data();
-        Topology t = Topology.layered(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
-        double[] init = WeightInit.initialize(t, WeightInit.UNIFORM, 0.1, Rng.seeded(7));
+        WorkloadW1 w1 = WorkloadW1.create();
         for (int i = 0; i < 12; i++) {
-            w1Seconds(data, t, init); // warm-up: HotSpot recompiles the kernel for several runs before it settles
+            w1Seconds(w1); // warm-up: HotSpot recompiles the kernel for several runs before it settles
         }
         double[] s = new double[repetitions];
         for (int i = 0; i < repetitions; i++) {
-            s[i] = w1Seconds(data, t, init);
+            s[i] = w1Seconds(w1);
         }
         double median = median(s);
-        double cups = (double) t.parameterCount() * W1_PATTERNS * W1_EPOCHS / median;
-        return new double[] {cups, median};
+        return new double[] {w1.connectionUpdates() / median, median};
     }
 
     /** A star-shaped polygon about Y with {@code n} vertices whose radii vary between 40 and 100 degrees. */
@@ -90,11 +61,12 @@ final class Benchmarks {
     /** Passes over the query set per timing: a set small enough to stay in cache, queried about 100,000 times. */
     static final int PASSES = 100;
 
-    static double[][] queries(int n) {
+    /** Swings of {@code limbAxis} (the orientations the samples' nets were trained on), one per row. */
+    static double[][] queries(int n, Vec3 limbAxis) {
         Rng rng = Rng.seeded(99);
         double[][] q = new double[n][4];
         for (double[] x : q) {
-            new SamplerSpec.Swing().sample(rng, Vec3.Y, x);
+            new SamplerSpec.Swing().sample(rng, limbAxis, x);
         }
         return q;
     }
@@ -143,6 +115,100 @@ final class Benchmarks {
             }
             if (r >= 0) {
                 s[r] = (System.nanoTime() - t0) / ((double) qs.length * PASSES);
+            }
+        }
+        return sink == 42 ? -1 : median(s);
+    }
+
+    /** Orientations in a batch: a crowd of characters' joints, or an animation track, corrected at once. */
+    static final int BATCH = 4096;
+    /** Passes over the batch per timing (about 0.1 s), and untimed rounds before the timed ones. */
+    static final int BATCH_PASSES = 25, BATCH_WARMUP = 8;
+
+    /**
+     * {@code n} orientations component-major ({@code [component][i]}): uniform random rotations, twist about the
+     * limb included, or swings of {@code limbAxis} only.
+     */
+    static double[][] orientations(int n, boolean twist, Vec3 limbAxis) {
+        Rng rng = Rng.seeded(twist ? 101 : 102);
+        SamplerSpec sampler = twist ? new SamplerSpec.Uniform() : new SamplerSpec.Swing();
+        double[][] q = new double[4][n];
+        double[] x = new double[4];
+        for (int i = 0; i < n; i++) {
+            sampler.sample(rng, limbAxis, x);
+            for (int c = 0; c < 4; c++) {
+                q[c][i] = x[c];
+            }
+        }
+        return q;
+    }
+
+    /**
+     * Median network corrections per second of a batch: the batch kernel evaluates all of {@code qs} tile by tile,
+     * then each output is normalised and applied ({@code o q}), with the single query's rule for a zero output.
+     */
+    static double networkBatchPerSecond(Network net, double[][] qs, int repetitions) {
+        BatchKernel kernel = new BatchKernel(net.topology());
+        double[] params = net.parameters();
+        int n = qs[0].length;
+        double[][] o = new double[4][n], corrected = new double[4][n];
+        return perSecond(n, repetitions, () -> {
+            kernel.forward(params, qs, n, o);
+            double sink = 0;
+            for (int i = 0; i < n; i++) {
+                double w = o[0][i], x = o[1][i], y = o[2][i], z = o[3][i];
+                double norm = Math.sqrt(w * w + x * x + y * y + z * z);
+                if (norm > 0 && Double.isFinite(norm)) {
+                    double inv = 1 / norm;
+                    w *= inv;
+                    x *= inv;
+                    y *= inv;
+                    z *= inv;
+                }
+                double qw = qs[0][i], qx = qs[1][i], qy = qs[2][i], qz = qs[3][i];
+                corrected[0][i] = w * qw - x * qx - y * qy - z * qz;
+                corrected[1][i] = w * qx + x * qw + y * qz - z * qy;
+                corrected[2][i] = w * qy - x * qz + y * qw + z * qx;
+                corrected[3][i] = w * qz + x * qy - y * qx + z * qw;
+                sink += corrected[0][i];
+            }
+            return sink;
+        });
+    }
+
+    /** Median exact corrections per second of the same batch, one orientation after another. */
+    static double exactBatchPerSecond(Joint joint, double[][] qs, int repetitions) {
+        Joint.Corrector c = joint.newCorrector();
+        int n = qs[0].length;
+        double[] q = new double[4], k = new double[4], out = new double[4];
+        double[][] corrected = new double[4][n];
+        return perSecond(n, repetitions, () -> {
+            double sink = 0;
+            for (int i = 0; i < n; i++) {
+                for (int cmp = 0; cmp < 4; cmp++) {
+                    q[cmp] = qs[cmp][i];
+                }
+                c.correction(q, 0, k, 0);
+                QuaternionArrays.multiply(k, 0, q, 0, out, 0);
+                for (int cmp = 0; cmp < 4; cmp++) {
+                    corrected[cmp][i] = out[cmp];
+                }
+                sink += out[0];
+            }
+            return sink;
+        });
+    }
+
+    private static double perSecond(int n, int repetitions, java.util.function.DoubleSupplier batch) {
+        double[] s = new double[repetitions];
+        double sink = 0;
+        for (int r = -BATCH_WARMUP; r < repetitions; r++) { // untimed rounds: the JIT compiles the kernel
+            long t0 = System.nanoTime();
+            for (int pass = 0; pass < BATCH_PASSES; pass++) {
+                sink += batch.getAsDouble();
+            }
+            if (r >= 0) {
+                s[r] = (double) n * BATCH_PASSES / ((System.nanoTime() - t0) / 1e9);
             }
         }
         return sink == 42 ? -1 : median(s);

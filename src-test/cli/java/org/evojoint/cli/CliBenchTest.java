@@ -1,0 +1,61 @@
+package org.evojoint.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+
+import org.evojoint.io.Json;
+import org.junit.jupiter.api.Test;
+
+/**
+ * {@code evojoint bench}: the batch and latency parts report what they measured against the targets, as ratios
+ * to the exact correction of the bundled sample net's 16-vertex polygon; bad parts are refused.
+ */
+class CliBenchTest {
+
+    @Test
+    void batchAndQueryReportRatiosToTheExactCorrection() throws Exception {
+        CliRun r = CliRun.of("bench", "--only", "batch,query", "--repetitions", "1", "--json");
+
+        assertThat(r.exitCode()).as(r.err()).isEqualTo(ExitCodes.OK);
+        JsonNode j = Json.parse(r.out());
+        assertThat(j.has("training")).isFalse();
+        assertThat(j.has("evolution")).isFalse();
+        JsonNode batch = j.get("batch");
+        assertThat(batch.get("network").asText()).isEqualTo(BenchCommand.SAMPLE_NET);
+        assertThat(batch.get("constraint").asText()).isEqualTo("16-vertex polygon");
+        assertThat(batch.get("targetPerSecond").asDouble()).isEqualTo(1e7);
+        assertThat(batch.get("targetRatio").asDouble()).isEqualTo(4);
+        for (String kind : new String[] {"uniform", "swings"}) {
+            JsonNode k = batch.get(kind);
+            assertThat(k.get("networkPerSecond").asDouble()).isPositive();
+            assertThat(k.get("exactPerSecond").asDouble()).isPositive();
+            assertThat(k.get("ratio").asDouble())
+                    .isEqualTo(k.get("networkPerSecond").asDouble() / k.get("exactPerSecond").asDouble());
+        }
+        JsonNode query = j.get("query");
+        double exact = query.get("exactNanos").asDouble();
+        assertThat(exact).isPositive();
+        JsonNode nets = query.get("networks");
+        assertThat(nets).hasSize(3);
+        assertThat(nets.get(0).get("links").asInt()).isEqualTo(365);
+        assertThat(nets.get(1).get("links").asInt()).isEqualTo(372);
+        assertThat(nets.get(2).get("links").asInt()).isEqualTo(160);
+        assertThat(nets.get(0).get("targetRatio").asDouble()).isEqualTo(1);
+        assertThat(nets.get(1).get("targetRatio").asDouble()).isEqualTo(1);
+        assertThat(nets.get(2).get("targetRatio").asDouble()).isEqualTo(0.5);
+        for (JsonNode n : nets) {
+            assertThat(n.get("ratio").asDouble()).isEqualTo(n.get("nanos").asDouble() / exact);
+        }
+        assertThat(query.get("exactStarPolygonNanos").size()).isEqualTo(3);
+    }
+
+    @Test
+    void anUnknownPartIsAUsageError() {
+        CliRun r = CliRun.of("bench", "--only", "latency");
+
+        assertThat(r.exitCode()).isEqualTo(ExitCodes.USAGE);
+        assertThat(r.err()).contains("--only takes training, batch, query, evolution, got 'latency'");
+        assertThat(r.out()).isEmpty();
+    }
+}
