@@ -14,10 +14,13 @@ import java.util.Arrays;
  * with the same fused multiply-adds and the same activation values, so a query gives bit for bit the batch
  * kernel's output.
  *
- * <p>A network whose hidden nodes form one long chain (a GMLP's) has levels of one node, and its query time is the
- * sum of its activations' latencies. Those nodes take {@link Activation#logisticShortChain} and
- * {@link Activation#tanhShortChain}, which compute the same values with fewer operations one after another
- * (about 15 % off a GMLP's query).
+ * <p>A network whose hidden nodes form one long chain (a GMLP's) has levels of one node, and its query time is
+ * bounded below by the sum of its nodes' latencies: the last link's multiply-add, the activation's exponential
+ * and its division. Those nodes take {@link Activation#logisticShortChain} and {@link Activation#tanhShortChain},
+ * which compute the same values with fewer operations one after another, and a node whose last link comes from
+ * the node just computed takes that value from a register rather than from the array it was stored to. Every
+ * sum reads its sources in runs of consecutive slots (a GMLP node's sources are one or a few runs), so that the
+ * many links of a GMLP cost as few instructions as possible beside the chain.
  */
 public final class QueryEvaluator {
 
