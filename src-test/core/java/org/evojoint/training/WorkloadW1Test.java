@@ -16,7 +16,8 @@ class WorkloadW1Test {
         assertThat(w1.data().size()).isEqualTo(2000);
         assertThat(w1.connectionUpdates()).isEqualTo(184L * 2000 * 500);
         assertThat(w1.trainer().rprop().variant()).isEqualTo(RpropVariant.IRPROP_MINUS);
-        assertThat(java.util.Arrays.stream(w1.initialWeights()).map(Math::abs).max().orElseThrow()).isLessThanOrEqualTo(0.1);
+        double largest = java.util.Arrays.stream(w1.initialWeights()).map(Math::abs).max().orElseThrow();
+        assertThat(largest).isPositive().isLessThanOrEqualTo(0.1);
     }
 
     @Test

@@ -177,8 +177,8 @@ final class BenchCommand implements Callable<Integer> {
             k.put("ratio", ratio);
             if (!json) {
                 out.printf(Locale.ROOT, "    %-30s network %.3g/s (%.1f ns each), exact %.3g/s (%.1f ns): %.2f times"
-                                + "   target >= %.0e/s and >= %.0f times  %s%n", kind, perSecond, 1e9 / perSecond, exact,
-                        1e9 / exact, ratio, BATCH_TARGET_PER_S, BATCH_TARGET_RATIO,
+                                + "   target >= %.0e/s and >= %.0f times  %s%n", kind, perSecond, 1e9 / perSecond,
+                        exact, 1e9 / exact, ratio, BATCH_TARGET_PER_S, BATCH_TARGET_RATIO,
                         verdict(perSecond >= BATCH_TARGET_PER_S && ratio >= BATCH_TARGET_RATIO));
             }
         }

@@ -15,28 +15,16 @@ import java.util.Arrays;
  * kernel's output.
  *
  * <p>A network whose hidden nodes form one long chain (a GMLP's) has levels of one node, and its query time is
- * bounded below by the sum of its nodes' latencies: the last link's multiply-add, the activation's exponential
- * and its division. Those nodes take {@link Activation#logisticShortChain} and {@link Activation#tanhShortChain},
- * which compute the same values with fewer operations one after another, and a node whose last link comes from
- * the node just computed takes that value from a register rather than from the array it was stored to. Every
- * sum reads its sources in runs of consecutive slots (a GMLP node's sources are one or a few runs), so that the
- * many links of a GMLP cost as few instructions as possible beside the chain.
+ * bounded below by the sum of its nodes' latencies: the last link's multiply-add, the activation's exponential and
+ * its division. Those nodes take {@link Activation#logisticShortChain} and {@link Activation#tanhShortChain},
+ * which compute the same values with fewer operations one after another.
  */
 public final class QueryEvaluator {
 
     private final int inputs, outputs;
-    /** Per evaluation slot (inputs first, then level by level): the first of its incoming links' weights. */
-    private final int[] inStart;
-    /**
-     * Per slot, its incoming links as runs of consecutive source slots (a GMLP's node has one or a few):
-     * runs {@code [sourceRunStart[s], sourceRunStart[s + 1])}, each from slot {@code runSource[r]} on for
-     * {@code runLength[r]} links. The sums then read sources at affine indices, which HotSpot checks once per run
-     * instead of loading an index and checking it per link.
-     */
-    private final int[] sourceRunStart, runSource, runLength;
+    /** Per evaluation slot (inputs first, then level by level): incoming links as slot references. */
+    private final int[] inStart, from;
     private final double[] weight, bias, gain;
-    /** Per run of slots: whether it is one node whose last link comes from the run before, itself one node. */
-    private final boolean[] chainedToPrevious;
     /** Runs of slots sharing a level and an activation: [start, end) and the kind (0 logistic, 1 tanh, 2 identity). */
     private final int[] runStart, runEnd, runKind;
     private final boolean[] runUnitGain;
@@ -73,7 +61,7 @@ public final class QueryEvaluator {
         }
         int links = t.linkCount();
         inStart = new int[n + 1];
-        int[] from = new int[links];
+        from = new int[links];
         weight = new double[links];
         bias = new double[n];
         gain = new double[n];
@@ -91,26 +79,9 @@ public final class QueryEvaluator {
             }
         }
         inStart[n] = at;
-        sourceRunStart = new int[n + 1];
-        int[] src = new int[links], len = new int[links];
-        int runs = 0;
-        for (int s = 0; s < n; s++) {
-            sourceRunStart[s] = runs;
-            for (int l = inStart[s]; l < inStart[s + 1]; l++) {
-                if (l > inStart[s] && from[l] == from[l - 1] + 1) {
-                    len[runs - 1]++;
-                } else {
-                    src[runs] = from[l];
-                    len[runs++] = 1;
-                }
-            }
-        }
-        sourceRunStart[n] = runs;
-        runSource = Arrays.copyOf(src, runs);
-        runLength = Arrays.copyOf(len, runs);
         int[] rs = new int[n], re = new int[n], rk = new int[n];
         boolean[] ru = new boolean[n];
-        runs = 0;
+        int runs = 0;
         for (int s = inputs; s < n; ) {
             int j = order[s], k = t.activation(j).ordinal();
             int e = s;
@@ -129,12 +100,6 @@ public final class QueryEvaluator {
         runEnd = Arrays.copyOf(re, runs);
         runKind = Arrays.copyOf(rk, runs);
         runUnitGain = Arrays.copyOf(ru, runs);
-        chainedToPrevious = new boolean[runs];
-        for (int r = 1; r < runs; r++) {
-            int s = rs[r];
-            chainedToPrevious[r] = re[r] - s == 1 && re[r - 1] - rs[r - 1] == 1 && inStart[s + 1] > inStart[s]
-                    && from[inStart[s + 1] - 1] == rs[r - 1];
-        }
         outputSlot = new int[outputs];
         for (int k = 0; k < outputs; k++) {
             outputSlot[k] = slot[n - outputs + k];
@@ -148,55 +113,24 @@ public final class QueryEvaluator {
         for (int c = 0; c < inputs; c++) {
             v[c] = in[inOff + c];
         }
-        double previous = 0; // the value of the run before when that run is one node: kept out of memory
         for (int r = 0; r < runStart.length; r++) {
             int s0 = runStart[r], s1 = runEnd[r];
+            for (int s = s0; s < s1; s++) {
+                double a = bias[s];
+                for (int l = inStart[s], end = inStart[s + 1]; l < end; l++) {
+                    a = Math.fma(weight[l], v[from[l]], a);
+                }
+                v[s] = a;
+            }
             if (s1 - s0 == 1) { // a level of one node, as in a GMLP's chain: what counts is its latency
-                double a;
-                if (chainedToPrevious[r]) {
-                    // the last link's source is the value just computed: taken from the register, not reloaded
-                    // from the array it was stored to (a store-to-load forwarding less on the chain), same value
-                    int last = inStart[s0 + 1] - 1;
-                    a = Math.fma(weight[last], previous, sum(v, s0, sourceRunStart[s0 + 1] - 1, runLength[
-                            sourceRunStart[s0 + 1] - 1] - 1));
-                } else {
-                    a = sum(v, s0, sourceRunStart[s0 + 1], 0);
-                }
-                previous = activateOne(a, s0, runKind[r], runUnitGain[r]);
-                v[s0] = previous;
+                v[s0] = activateOne(v[s0], s0, runKind[r], runUnitGain[r]);
             } else {
-                for (int s = s0; s < s1; s++) {
-                    v[s] = sum(v, s, sourceRunStart[s + 1], 0);
-                }
                 activate(v, s0, s1, runKind[r], runUnitGain[r]);
             }
         }
         for (int k = 0; k < outputs; k++) {
             out[outOff + k] = v[outputSlot[k]];
         }
-    }
-
-    /**
-     * Slot {@code s}'s bias plus its links, in the batch kernel's order, up to (not including) run
-     * {@code runEnd}, whose first {@code partial} links are then added too.
-     */
-    private double sum(double[] v, int s, int runEnd, int partial) {
-        double a = bias[s];
-        int l = inStart[s];
-        for (int r = sourceRunStart[s]; r < runEnd; r++) {
-            int from = runSource[r];
-            for (int i = 0, n = runLength[r]; i < n; i++) {
-                a = Math.fma(weight[l + i], v[from + i], a);
-            }
-            l += runLength[r];
-        }
-        if (partial > 0) {
-            int from = runSource[runEnd];
-            for (int i = 0; i < partial; i++) {
-                a = Math.fma(weight[l + i], v[from + i], a);
-            }
-        }
-        return a;
     }
 
     /** The batch kernel's activation of slot {@code s}'s sum {@code a}, by the shorter dependency chains. */
