@@ -14,10 +14,10 @@ import java.util.Arrays;
  * with the same fused multiply-adds and the same activation values, so a query gives bit for bit the batch
  * kernel's output.
  *
- * <p>A network whose hidden nodes form one long chain (a GMLP's) has levels of one node, and its query time is the
- * sum of its activations' latencies. Those nodes take {@link Activation#logisticShortChain} and
- * {@link Activation#tanhShortChain}, which compute the same values with fewer operations one after another
- * (about 15 % off a GMLP's query).
+ * <p>A network whose hidden nodes form one long chain (a GMLP's) has levels of one node, and its query time is
+ * bounded below by the sum of its nodes' latencies: the last link's multiply-add, the activation's exponential and
+ * its division. Those nodes take {@link Activation#logisticShortChain} and {@link Activation#tanhShortChain},
+ * which compute the same values with fewer operations one after another.
  */
 public final class QueryEvaluator {
 
@@ -147,11 +147,11 @@ public final class QueryEvaluator {
         double[] g = gain;
         if (kind == 0) {
             for (int s = s0; s < s1; s++) {
-                v[s] = 1 / (1 + Activation.exp(-Math.min(Activation.LOGISTIC_CLAMP, g[s] * v[s])));
+                v[s] = Activation.logistic(g[s] * v[s]);
             }
         } else if (kind == 1) {
             for (int s = s0; s < s1; s++) {
-                v[s] = 1 - 2 / (1 + Activation.exp(2 * Math.max(-Activation.TANH_CLAMP, g[s] * v[s])));
+                v[s] = Activation.tanh(g[s] * v[s]);
             }
         } else if (!unitGain) {
             for (int s = s0; s < s1; s++) {
