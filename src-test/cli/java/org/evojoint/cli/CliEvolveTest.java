@@ -9,9 +9,11 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.config.ConfigReader;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.io.Json;
+import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -118,6 +120,27 @@ class CliEvolveTest {
         JsonNode s = Json.parse(good.out());
         assertThat(s.get("metrics").get("train").get("patterns").asInt()).isEqualTo(TrainedNets.TRAIN);
         assertThat(s.get("hidden").asInt()).isEqualTo(20);
+    }
+
+    @Test
+    void trainRefusesAnInitialNetOfAnotherInputMode(@TempDir Path tmp) throws Exception {
+        TrainedNets.Fixture raw = TrainedNets.write(tmp, TargetKind.CORRECTION); // a quaternion-mode net
+        Path regular = CliRun.sample(CliRun.REGULAR); // dataset.inputMode swing, the default
+        ObjectNode quaternion = (ObjectNode) Json.readTree(regular);
+        ((ObjectNode) quaternion.get("dataset")).put("inputMode", "quaternion");
+        Path rawConfig = CliRun.write(tmp, "raw.json", Json.write(quaternion));
+
+        CliRun bad = CliRun.of("train", regular, "--net", raw.net(), "--data", raw.csv(), "--out", tmp.resolve("bad"));
+        CliRun good = CliRun.of("train", rawConfig, "--net", raw.net(), "--data", raw.csv(), "--out",
+                tmp.resolve("good"), "--json");
+
+        assertThat(bad.exitCode()).isEqualTo(ExitCodes.BAD_INPUT);
+        assertThat(bad.errLines()).containsExactly("evojoint: " + raw.net() + ": the net's input mode is quaternion"
+                + " but the configuration's dataset.inputMode is swing");
+        assertThat(tmp.resolve("bad")).doesNotExist();
+        assertThat(good.exitCode()).as(good.err()).isZero();
+        assertThat(NetFile.read(tmp.resolve("good").resolve("trained-net.json")).inputMode())
+                .isEqualTo(InputMode.QUATERNION);
     }
 
     @Test

@@ -54,8 +54,7 @@ final class DatasetCommand implements Callable<Integer> {
         Outputs.checkFile(out, force);
         var spec0 = rc.dataset();
         if (seed != null) {
-            spec0 = new org.evojoint.dataset.DatasetSpec(spec0.sampler(), spec0.train(), spec0.validation(),
-                    spec0.test(), spec0.hemisphere(), spec0.target(), spec0.invalidShare(), seed, spec0.inputMode());
+            spec0 = spec0.toBuilder().seed(seed).build();
         }
         Dataset data = DatasetGenerator.generate(rc.joint(), spec0);
         DatasetCsv.write(data, out);

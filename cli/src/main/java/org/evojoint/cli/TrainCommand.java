@@ -67,6 +67,12 @@ final class TrainCommand implements Callable<Integer> {
                 throw new CliException(ExitCodes.BAD_INPUT, net + ": the net's target is " + nf.target().label()
                         + " but the configuration's dataset.target is " + rc.dataset().target().label());
             }
+            if (nf.inputMode() != rc.dataset().inputMode()) {
+                // training would feed it inputs of the configuration's mode and record that mode in the result
+                throw new CliException(ExitCodes.BAD_INPUT, net + ": the net's input mode is "
+                        + nf.inputMode().label() + " but the configuration's dataset.inputMode is "
+                        + rc.dataset().inputMode().label());
+            }
             init = nf.network();
         }
         Dataset d = data != null ? DatasetCsv.read(data) : DatasetGenerator.generate(rc.joint(), rc.dataset());
