@@ -75,6 +75,10 @@ class CliErrorsTest {
                         "CONFIG.json"),
                 Arguments.of("bad seed", ExitCodes.USAGE, new Object[] {"dataset", good, "--out", out, "--seed", "x"},
                         "--seed"),
+                Arguments.of("unknown pca split", ExitCodes.USAGE, new Object[] {"pca", headerOnly, "--split", "tset"},
+                        "--split must be train, validation, test or all, got 'tset'"),
+                Arguments.of("unknown bench part", ExitCodes.USAGE, new Object[] {"bench", "--only", "querry"},
+                        "--only takes training, query, evolution, got 'querry'"),
                 Arguments.of("no command", ExitCodes.USAGE, new Object[] {}, "command"),
                 Arguments.of("unknown command", ExitCodes.USAGE, new Object[] {"frobnicate"}, "frobnicate"),
                 Arguments.of("unknown root option", ExitCodes.USAGE, new Object[] {"--colour"}, "--colour"));

@@ -24,6 +24,7 @@ import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.io.Json;
+import org.evojoint.io.Labeled;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
@@ -45,6 +46,20 @@ import picocli.CommandLine.Model.CommandSpec;
                 + " cores.",
             "Targets: (a) >= 2.0e9 CUPS, (b) <= 200 ns per network query, (c) <= 60 s."})
 final class BenchCommand implements Callable<Integer> {
+
+    /** The parts {@code --only} selects, by label. */
+    enum Part implements Labeled {
+        TRAINING, QUERY, EVOLUTION;
+
+        @Override
+        public String label() {
+            return name().toLowerCase(Locale.ROOT);
+        }
+
+        static List<String> labels() {
+            return Labeled.labels(values());
+        }
+    }
 
     static final double CUPS_TARGET = 2.0e9, QUERY_TARGET_NS = 200, EVOLUTION_TARGET_S = 60;
 
@@ -68,10 +83,11 @@ final class BenchCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        List<String> parts = only == null ? List.of("training", "query", "evolution") : only;
+        List<String> parts = only == null ? Part.labels() : only;
         for (String p : parts) {
-            if (!List.of("training", "query", "evolution").contains(p)) {
-                throw new CliException(ExitCodes.USAGE, "--only takes training, query and evolution, got '" + p + "'");
+            if (Labeled.fromLabel(Part.class, p) == null) {
+                throw new CliException(ExitCodes.USAGE, "--only takes " + String.join(", ", Part.labels())
+                        + ", got '" + p + "'");
             }
         }
         if (repetitions < 1) {

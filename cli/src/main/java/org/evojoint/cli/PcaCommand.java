@@ -39,7 +39,8 @@ final class PcaCommand implements Callable<Integer> {
     public Integer call() {
         Split only = split.equals("all") ? null : Split.fromLabel(split);
         if (only == null && !split.equals("all")) {
-            throw new CliException(ExitCodes.USAGE, "--split must be train, validation, test or all, got '" + split + "'");
+            throw new CliException(ExitCodes.USAGE, "--split must be " + String.join(", ", Split.labels())
+                    + " or all, got '" + split + "'");
         }
         Dataset data = DatasetCsv.read(file);
         PatternSet set = only == null ? data.all() : data.split(only);
