@@ -70,7 +70,11 @@ public final class ConfigReader {
         return new RunConfig(name, description, axis, constraint, dataset, evolution, training);
     }
 
-    private static ConstraintConfig constraint(JsonObjectReader s, Vec3 limbAxis) {
+    /**
+     * The constraint object {@code s} (a configuration's {@code constraint}, and a net file's), whose cone centre
+     * defaults to {@code limbAxis}. Problems are {@link InvalidValueException}s at {@code s}'s keys.
+     */
+    public static ConstraintConfig constraint(JsonObjectReader s, Vec3 limbAxis) {
         ConstraintConfig.Shape shape = s.requiredChoice("type", ConstraintConfig.Shape.class);
         ConstraintConfig c;
         if (shape == ConstraintConfig.Shape.CONE) {
@@ -193,7 +197,8 @@ public final class ConfigReader {
         return v == null ? def : toDirection(s.path(key), v);
     }
 
-    private static Vec3 requiredDirection(JsonObjectReader s, String key) {
+    /** The required direction at {@code key} of {@code s}, as {@link #direction} reads one. */
+    public static Vec3 requiredDirection(JsonObjectReader s, String key) {
         JsonNode v = s.value(key);
         if (v == null) {
             throw s.fail(key, "is required");

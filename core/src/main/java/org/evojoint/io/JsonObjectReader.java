@@ -65,6 +65,11 @@ public final class JsonObjectReader {
         return new InvalidValueException(path(key), problem);
     }
 
+    /** An error at this object itself ({@code nodes[5]: node id 4 is used twice}). */
+    public InvalidValueException fail(String problem) {
+        return new InvalidValueException(path, problem);
+    }
+
     /** Whether {@code key} is present and not null. */
     public boolean has(String key) {
         return value(key) != null;

@@ -4,7 +4,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
-import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
@@ -15,18 +14,18 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
-import org.evojoint.config.ConfigException;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.ConstraintConfig;
-import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
+import org.evojoint.io.InvalidValueException;
 import org.evojoint.io.Json;
+import org.evojoint.io.JsonObjectReader;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
 import org.evojoint.network.NodeRole;
@@ -69,12 +68,14 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
     /** The quaternion components, in the order of the four inputs and of the four outputs. */
     public static final List<String> COMPONENTS = List.of("w", "x", "y", "z");
     private static final JsonNodeFactory F = JsonNodeFactory.instance;
-    private static final Set<String> TOP_KEYS = Set.of("format", "version", "nodes", "links", "io", "constraint",
+    private static final List<String> TOP_KEYS = List.of("format", "version", "nodes", "links", "io", "constraint",
             "provenance");
-    private static final Set<String> NODE_KEYS = Set.of("id", "role", "name", "activation", "bias");
-    private static final Set<String> LINK_KEYS = Set.of("from", "to", "weight");
-    private static final Set<String> IO_KEYS_V1 = Set.of("inputs", "outputs", "target", "limbAxis");
-    private static final Set<String> IO_KEYS = Set.of("inputs", "outputs", "target", "inputMode", "limbAxis");
+    private static final List<String> NODE_KEYS = List.of("id", "role", "name", "activation", "bias");
+    private static final List<String> LINK_KEYS = List.of("from", "to", "weight");
+    private static final List<String> IO_KEYS_V1 = List.of("inputs", "outputs", "target", "limbAxis");
+    private static final List<String> IO_KEYS = List.of("inputs", "outputs", "target", "inputMode", "limbAxis");
+    /** {@link #COMPONENTS} as the JSON array {@code io.inputs} and {@code io.outputs} may give. */
+    private static final ArrayNode COMPONENT_ARRAY = F.arrayNode().add("w").add("x").add("y").add("z");
 
     public NetFile {
         Objects.requireNonNull(target, "target");
@@ -172,61 +173,40 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
     /** Parses a net document; every problem is an {@link InputFileException} naming {@code source}. */
     public static NetFile fromJson(JsonNode root, Path source) {
         try {
-            return parse(root);
-        } catch (IllegalArgumentException e) { // ConfigException included
+            return parse(JsonObjectReader.root(root, "a net file is a JSON object"));
+        } catch (IllegalArgumentException e) { // InvalidValueException, and a degenerate constraint's exception
             throw new InputFileException(source, e.getMessage());
         }
     }
 
-    private static NetFile parse(JsonNode root) {
-        if (!root.isObject()) {
-            throw new IllegalArgumentException("a net file is a JSON object");
-        }
+    private static NetFile parse(JsonObjectReader top) {
         // format and version first: a file of another kind or version should say so, not list unknown keys
-        JsonNode format = root.get("format");
+        JsonNode format = top.value("format");
         if (format == null || !format.isTextual() || !FORMAT.equals(format.asText())) {
-            throw new IllegalArgumentException("not an evojoint net file (\"format\" is "
+            throw new InvalidValueException("", "not an evojoint net file (\"format\" is "
                     + (format == null ? "missing" : format.toString()) + ", expected \"" + FORMAT + "\")");
         }
-        JsonNode version = root.get("version");
-        if (version == null || !version.isIntegralNumber()) {
-            throw new IllegalArgumentException("\"version\" must be an integer, got "
-                    + (version == null ? "nothing" : version.toString()));
-        }
-        // compare exactly: asInt() would read 4294967297 as 1
-        if (!version.canConvertToInt() || version.asInt() < 1 || version.asInt() > VERSION) {
-            throw new IllegalArgumentException("net format version " + version.asText() + " is not supported (this"
+        long version = top.requiredInteger("version");
+        if (version < 1 || version > VERSION) {
+            throw new InvalidValueException("", "net format version " + version + " is not supported (this"
                     + " evojoint reads versions 1 to " + VERSION + ")");
         }
-        onlyKeys(root, "", TOP_KEYS);
-        Parsed net = network(array(root, "nodes"), array(root, "links"));
-        JsonNode io = root.get("io");
-        if (io == null || !io.isObject()) {
-            throw new IllegalArgumentException("\"io\" " + (io == null ? "is required" : "must be an object"));
+        top.allowOnly(TOP_KEYS);
+        Parsed net = network(top.objects("nodes"), top.objects("links"));
+        JsonObjectReader io = top.requiredObject("io");
+        io.allowOnly(version == 1 ? IO_KEYS_V1 : IO_KEYS);
+        components(io, "inputs");
+        components(io, "outputs");
+        TargetKind target = io.requiredChoice("target", TargetKind.class);
+        InputMode mode = io.choice("inputMode", InputMode.QUATERNION, InputMode.class);
+        Vec3 limbAxis = ConfigReader.requiredDirection(io, "limbAxis");
+        ConstraintConfig constraint = ConfigReader.constraint(top.requiredObject("constraint"), limbAxis);
+        JsonNode prov = top.value("provenance"); // free-form: only its being an object is checked
+        if (prov != null) {
+            JsonObjectReader.of(prov, "provenance");
         }
-        onlyKeys(io, "io.", version.asInt() == 1 ? IO_KEYS_V1 : IO_KEYS);
-        components(io.get("inputs"), "io.inputs");
-        components(io.get("outputs"), "io.outputs");
-        JsonNode targetNode = io.get("target");
-        TargetKind target = targetNode == null || !targetNode.isTextual() ? null
-                : TargetKind.fromLabel(targetNode.asText());
-        if (target == null) {
-            throw new IllegalArgumentException("io.target must be \"correction\" or \"corrected\", got "
-                    + (targetNode == null ? "nothing" : targetNode.toString()));
-        }
-        JsonNode modeNode = io.get("inputMode");
-        InputMode mode = modeNode == null ? InputMode.QUATERNION
-                : modeNode.isTextual() ? InputMode.fromLabel(modeNode.asText()) : null;
-        if (mode == null) {
-            throw new IllegalArgumentException("io.inputMode must be \"swing\" or \"quaternion\", got " + modeNode);
-        }
-        RunConfig joint = joint(io.get("limbAxis"), root.get("constraint"));
-        JsonNode prov = root.get("provenance");
-        if (prov != null && !prov.isObject()) {
-            throw new IllegalArgumentException("\"provenance\" must be an object");
-        }
-        return new NetFile(Network.of(net.topology, net.params), target, mode, joint.limbAxis(), joint.constraint(),
-                prov == null ? null : (ObjectNode) prov);
+        ObjectNode provenance = (ObjectNode) prov;
+        return new NetFile(Network.of(net.topology, net.params), target, mode, limbAxis, constraint, provenance);
     }
 
     private record Parsed(Topology topology, double[] params) {
@@ -237,54 +217,40 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
      * order is inputs, hidden, outputs, each in file order. That order is topological whenever the file's is,
      * because inputs receive no links and outputs feed only later outputs.
      */
-    private static Parsed network(JsonNode nodes, JsonNode links) {
+    private static Parsed network(List<JsonObjectReader> nodes, List<JsonObjectReader> links) {
         int n = nodes.size();
         Map<Integer, Integer> position = new HashMap<>();
         NodeRole[] role = new NodeRole[n];
         Activation[] act = new Activation[n];
         double[] bias = new double[n];
         int[] id = new int[n];
+        String[] name = new String[n];
         List<Integer> in = new ArrayList<>(), hid = new ArrayList<>(), out = new ArrayList<>();
         for (int i = 0; i < n; i++) {
-            JsonNode node = nodes.get(i);
-            String where = "nodes[" + i + "]";
-            if (!node.isObject()) {
-                throw new IllegalArgumentException(where + " must be an object");
-            }
-            onlyKeys(node, where + ".", NODE_KEYS);
-            JsonNode idNode = node.get("id");
-            if (idNode == null || !idNode.isIntegralNumber() || !idNode.canConvertToInt()) {
-                throw new IllegalArgumentException(where + ".id must be an integer");
-            }
-            id[i] = idNode.asInt();
+            JsonObjectReader node = nodes.get(i);
+            node.allowOnly(NODE_KEYS);
+            id[i] = node.requiredInt32("id");
             if (position.put(id[i], i) != null) {
-                throw new IllegalArgumentException(where + ": node id " + id[i] + " is used twice");
+                throw node.fail("node id " + id[i] + " is used twice");
             }
-            JsonNode roleNode = node.get("role");
-            role[i] = roleNode == null || !roleNode.isTextual() ? null : NodeRole.fromLabel(roleNode.asText());
-            if (role[i] == null) {
-                throw new IllegalArgumentException(where + ".role must be input, hidden or output");
-            }
+            role[i] = node.requiredChoice("role", NodeRole.class);
+            name[i] = node.string("name", null);
             if (role[i] == NodeRole.INPUT) {
                 if (node.has("activation") || node.has("bias")) {
-                    throw new IllegalArgumentException(where + ": an input node has no activation or bias");
+                    throw node.fail("an input node has no activation or bias");
                 }
             } else {
-                JsonNode a = node.get("activation");
-                act[i] = a == null || !a.isTextual() ? null : Activation.fromLabel(a.asText());
-                if (act[i] == null) {
-                    throw new IllegalArgumentException(where + ".activation must be logistic, tanh or identity");
-                }
-                bias[i] = finite(node.get("bias"), where + ".bias");
+                act[i] = node.requiredChoice("activation", Activation.class);
+                bias[i] = node.requiredNumber("bias");
             }
             (role[i] == NodeRole.INPUT ? in : role[i] == NodeRole.HIDDEN ? hid : out).add(i);
         }
         if (in.size() != 4 || out.size() != 4) {
-            throw new IllegalArgumentException("a net needs 4 input and 4 output nodes, got " + in.size() + " and "
+            throw new InvalidValueException("", "a net needs 4 input and 4 output nodes, got " + in.size() + " and "
                     + out.size());
         }
-        checkNames(nodes, in, "input");
-        checkNames(nodes, out, "output");
+        checkNames(nodes, name, in, "input");
+        checkNames(nodes, name, out, "output");
         List<Integer> order = new ArrayList<>(in);
         order.addAll(hid);
         order.addAll(out);
@@ -297,31 +263,27 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
         double[] weight = new double[m];
         Set<Long> seen = new HashSet<>();
         for (int l = 0; l < m; l++) {
-            JsonNode link = links.get(l);
-            String where = "links[" + l + "]";
-            if (!link.isObject()) {
-                throw new IllegalArgumentException(where + " must be an object");
-            }
-            onlyKeys(link, where + ".", LINK_KEYS);
-            int f = nodeRef(link.get("from"), position, where + ".from");
-            int t = nodeRef(link.get("to"), position, where + ".to");
+            JsonObjectReader link = links.get(l);
+            link.allowOnly(LINK_KEYS);
+            int f = nodeRef(link, "from", position);
+            int t = nodeRef(link, "to", position);
             if (role[t] == NodeRole.INPUT) {
-                throw new IllegalArgumentException(where + ": input node " + id[t] + " cannot receive a link");
+                throw link.fail("input node " + id[t] + " cannot receive a link");
             }
             if (role[f] == NodeRole.OUTPUT && role[t] != NodeRole.OUTPUT) {
-                throw new IllegalArgumentException(where + ": output node " + id[f] + " feeds hidden node " + id[t]
+                throw link.fail("output node " + id[f] + " feeds hidden node " + id[t]
                         + ", which evojoint nets do not allow (outputs may feed only later outputs)");
             }
             if (f >= t) {
-                throw new IllegalArgumentException(where + ": link " + id[f] + " -> " + id[t] + " does not go from an"
-                        + " earlier node to a later one (nodes must be listed in a topological order)");
+                throw link.fail("link " + id[f] + " -> " + id[t] + " does not go from an earlier node to a"
+                        + " later one (nodes must be listed in a topological order)");
             }
             if (!seen.add(((long) f << 32) | t)) {
-                throw new IllegalArgumentException(where + ": link " + id[f] + " -> " + id[t] + " appears twice");
+                throw link.fail("link " + id[f] + " -> " + id[t] + " appears twice");
             }
             from[l] = internal[f];
             to[l] = internal[t];
-            weight[l] = finite(link.get("weight"), where + ".weight");
+            weight[l] = link.requiredNumber("weight");
         }
         Activation[] iAct = new Activation[n];
         int[] iId = new int[n];
@@ -340,84 +302,33 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
         return new Parsed(top, params);
     }
 
-    /** Reads the limb axis and the constraint with the configuration reader, reporting keys as the file names them. */
-    private static RunConfig joint(JsonNode limbAxis, JsonNode constraint) {
-        if (limbAxis == null) {
-            throw new IllegalArgumentException("io.limbAxis is required");
-        }
-        if (constraint == null || constraint.isNull()) {
-            throw new IllegalArgumentException("\"constraint\" is required");
-        }
-        ObjectNode embedded = F.objectNode();
-        embedded.putObject("limb").set("axis", limbAxis);
-        embedded.set("constraint", constraint);
-        try {
-            return ConfigReader.fromJson(embedded);
-        } catch (ConfigException e) {
-            if (e.key().equals("limb.axis")) {
-                throw new IllegalArgumentException("io.limbAxis" + e.getMessage().substring("limb.axis".length()));
-            }
-            throw e;
-        }
-    }
-
-    private static JsonNode array(JsonNode root, String key) {
-        JsonNode v = root.get(key);
-        if (v == null || !v.isArray()) {
-            throw new IllegalArgumentException("\"" + key + "\" " + (v == null ? "is required" : "must be an array"));
-        }
-        return v;
-    }
-
-    /** Optional {@code ["w", "x", "y", "z"]}: the only component order evojoint nets have. */
-    private static void components(JsonNode v, String where) {
-        if (v == null) {
-            return;
-        }
-        ArrayNode expected = F.arrayNode();
-        COMPONENTS.forEach(expected::add);
-        if (!v.equals(expected)) {
-            throw new IllegalArgumentException(where + " must be [\"w\", \"x\", \"y\", \"z\"], got " + v);
+    /** Optional {@code ["w", "x", "y", "z"]} at {@code key}: the only component order evojoint nets have. */
+    private static void components(JsonObjectReader io, String key) {
+        JsonNode v = io.value(key);
+        if (v != null && !v.equals(COMPONENT_ARRAY)) {
+            throw io.fail(key, "must be [\"" + String.join("\", \"", COMPONENTS) + "\"], got " + v);
         }
     }
 
     /** The optional names of the inputs (outputs), in node order, must be w, x, y, z. */
-    private static void checkNames(JsonNode nodes, List<Integer> group, String kind) {
+    private static void checkNames(List<JsonObjectReader> nodes, String[] name, List<Integer> group, String kind) {
         for (int k = 0; k < group.size(); k++) {
-            JsonNode name = nodes.get(group.get(k)).get("name");
-            if (name != null && !name.asText().equals(COMPONENTS.get(k))) {
-                throw new IllegalArgumentException("nodes[" + group.get(k) + "]: the " + kind + " nodes in node order"
-                        + " are w, x, y, z, so this one is \"" + COMPONENTS.get(k) + "\", but its name is " + name);
+            int i = group.get(k);
+            if (name[i] != null && !name[i].equals(COMPONENTS.get(k))) {
+                throw nodes.get(i).fail("the " + kind + " nodes in node order are " + String.join(", ",
+                        COMPONENTS) + ", so this one is \"" + COMPONENTS.get(k) + "\", but its name is \"" + name[i]
+                        + "\"");
             }
         }
     }
 
-    private static void onlyKeys(JsonNode object, String prefix, Set<String> allowed) {
-        for (Iterator<String> it = object.fieldNames(); it.hasNext(); ) {
-            String k = it.next();
-            if (!allowed.contains(k)) {
-                throw new IllegalArgumentException(prefix + k + ": unknown key (allowed here: "
-                        + String.join(", ", allowed.stream().sorted().toList()) + ")");
-            }
-        }
-    }
-
-    private static int nodeRef(JsonNode v, Map<Integer, Integer> position, String where) {
-        if (v == null || !v.isIntegralNumber() || !v.canConvertToInt()) {
-            throw new IllegalArgumentException(where + " must be a node id");
-        }
-        Integer p = position.get(v.asInt());
+    /** The position in the file of the node whose id is at {@code key} of {@code link}. */
+    private static int nodeRef(JsonObjectReader link, String key, Map<Integer, Integer> position) {
+        int ref = link.requiredInt32(key);
+        Integer p = position.get(ref);
         if (p == null) {
-            throw new IllegalArgumentException(where + ": there is no node " + v.asInt());
+            throw link.fail(key, "there is no node " + ref);
         }
         return p;
-    }
-
-    private static double finite(JsonNode v, String where) {
-        if (v == null || !v.isNumber() || !Double.isFinite(v.asDouble())) {
-            throw new IllegalArgumentException(where + " must be a finite number, got "
-                    + (v == null ? "nothing" : v.toString()));
-        }
-        return v.asDouble();
     }
 }
