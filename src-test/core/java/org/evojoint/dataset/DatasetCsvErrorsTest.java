@@ -39,7 +39,7 @@ class DatasetCsvErrorsTest {
         "empty number        | train,1,0,0,0,,0,0,0,1                 | out_w is not a finite number",
         "NaN                 | train,NaN,0,0,0,1,0,0,0,1              | in_w is not a finite number: \"NaN\"",
         "infinite target     | train,1,0,0,0,1,0,0,Infinity,1         | out_z is not a finite number",
-        "unknown split       | training,1,0,0,0,1,0,0,0,1             | unknown split \"training\"",
+        "unknown split       | training,1,0,0,0,1,0,0,0,1 | \"training\" (expected one of train, validation, test)",
         "valid 2             | train,1,0,0,0,1,0,0,0,2                | valid must be 0 or 1, got \"2\"",
         "valid true          | train,1,0,0,0,1,0,0,0,true             | valid must be 0 or 1, got \"true\"",
         "non-unit input      | train,1,1,0,0,1,0,0,0,1                | not a unit quaternion (norm 1.414",

@@ -80,6 +80,15 @@ class JsonObjectReaderTest {
     }
 
     @Test
+    void anErrorAtAnObjectItselfNamesItsPath() {
+        JsonObjectReader r = read("{\"nodes\": [{\"id\": 1}, {\"id\": 1}]}");
+
+        assertThat(r.objects("nodes").get(1).fail("node id 1 is used twice").getMessage())
+                .isEqualTo("nodes[1]: node id 1 is used twice");
+        assertThat(r.fail("a net needs 4 input nodes").getMessage()).isEqualTo("a net needs 4 input nodes");
+    }
+
+    @Test
     void requiredKeysAndTheirChoices() {
         JsonObjectReader r = read("{\"x\": null}");
 

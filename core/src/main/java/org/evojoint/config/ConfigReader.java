@@ -163,7 +163,8 @@ public final class ConfigReader {
                 break;
         }
         if (twist != null && kind != SamplerSpec.Kind.SWING_TWIST) {
-            throw s.fail("twistRangeDeg", "applies only to the sampler \"swing-twist\"");
+            throw s.fail("twistRangeDeg", "applies only to the sampler \""
+                    + SamplerSpec.Kind.SWING_TWIST.label() + "\"");
         }
         int train = s.int32("train", d.train());
         int validation = s.int32("validation", d.validation());

@@ -129,9 +129,10 @@ public record TrainingDomain(boolean known, double minTwistDeg, double maxTwistD
                 return null;
             }
             return String.format(Locale.ROOT, "warning: %d of %d inputs lie outside what %s was trained on (%s, fed"
-                    + " as given: io.inputMode quaternion): %d with twist about the limb, %d with w < 0; its"
-                    + " corrections of them are unreliable (a net in swing mode handles any orientation)", outside,
-                    seen, netName, domain.description, twisted, negative);
+                    + " as given: io.inputMode %s): %d with twist about the limb, %d with w < 0; its"
+                    + " corrections of them are unreliable (a net in %s mode handles any orientation)", outside,
+                    seen, netName, domain.description, InputMode.QUATERNION.label(), twisted, negative,
+                    InputMode.SWING.label());
         }
     }
 

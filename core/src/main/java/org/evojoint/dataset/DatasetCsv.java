@@ -150,7 +150,7 @@ public final class DatasetCsv {
                 Split split = Split.fromLabel(f[0].trim());
                 if (split == null) {
                     throw new InputFileException(path, "line " + lineNo + ": unknown split \"" + TextInput.abbreviate(f[0])
-                            + "\" (expected train, validation or test)");
+                            + "\" (expected one of " + String.join(", ", Split.labels()) + ")");
                 }
                 for (int c = 0; c < 4; c++) {
                     in[c] = number(path, lineNo, f, 1 + c);
