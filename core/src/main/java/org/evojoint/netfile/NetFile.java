@@ -46,8 +46,9 @@ import org.evojoint.quaternion.Vec3;
  * {@code docs/net-format.md} specifies for re-implementations. Files written here already list nodes and links
  * in that order.
  *
- * <p>Reading is strict, like configuration reading: an unknown key (outside {@code provenance}) is an error, so
- * a misspelt key or a file from a newer writer is refused rather than half understood.
+ * <p>Reading is strict, by the configuration files' reader ({@link JsonObjectReader}): an unknown key (outside
+ * {@code provenance}) is an error, so a misspelt key or a file from a newer writer is refused rather than half
+ * understood; missing keys, wrong types, non-finite numbers and unknown labels are errors naming the key.
  *
  * <p>Immutable: the provenance is copied in and out.
  *
@@ -183,12 +184,12 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
         // format and version first: a file of another kind or version should say so, not list unknown keys
         JsonNode format = top.value("format");
         if (format == null || !format.isTextual() || !FORMAT.equals(format.asText())) {
-            throw new InvalidValueException("", "not an evojoint net file (\"format\" is "
+            throw top.fail("not an evojoint net file (\"format\" is "
                     + (format == null ? "missing" : format.toString()) + ", expected \"" + FORMAT + "\")");
         }
         long version = top.requiredInteger("version");
         if (version < 1 || version > VERSION) {
-            throw new InvalidValueException("", "net format version " + version + " is not supported (this"
+            throw top.fail("net format version " + version + " is not supported (this"
                     + " evojoint reads versions 1 to " + VERSION + ")");
         }
         top.allowOnly(TOP_KEYS);
@@ -249,8 +250,8 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
             throw new InvalidValueException("", "a net needs 4 input and 4 output nodes, got " + in.size() + " and "
                     + out.size());
         }
-        checkNames(nodes, name, in, "input");
-        checkNames(nodes, name, out, "output");
+        checkNames(nodes, name, in, NodeRole.INPUT);
+        checkNames(nodes, name, out, NodeRole.OUTPUT);
         List<Integer> order = new ArrayList<>(in);
         order.addAll(hid);
         order.addAll(out);
@@ -311,11 +312,11 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
     }
 
     /** The optional names of the inputs (outputs), in node order, must be w, x, y, z. */
-    private static void checkNames(List<JsonObjectReader> nodes, String[] name, List<Integer> group, String kind) {
+    private static void checkNames(List<JsonObjectReader> nodes, String[] name, List<Integer> group, NodeRole role) {
         for (int k = 0; k < group.size(); k++) {
             int i = group.get(k);
             if (name[i] != null && !name[i].equals(COMPONENTS.get(k))) {
-                throw nodes.get(i).fail("the " + kind + " nodes in node order are " + String.join(", ",
+                throw nodes.get(i).fail("the " + role.label() + " nodes in node order are " + String.join(", ",
                         COMPONENTS) + ", so this one is \"" + COMPONENTS.get(k) + "\", but its name is \"" + name[i]
                         + "\"");
             }
