@@ -25,6 +25,7 @@ import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.io.Json;
+import org.evojoint.io.Labeled;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
@@ -53,12 +54,25 @@ import picocli.CommandLine.Model.CommandSpec;
             + "across runs."})
 final class BenchCommand implements Callable<Integer> {
 
+    /** The parts {@code --only} selects, by label. */
+    enum Part implements Labeled {
+        TRAINING, BATCH, QUERY, EVOLUTION;
+
+        @Override
+        public String label() {
+            return name().toLowerCase(Locale.ROOT);
+        }
+
+        static List<String> labels() {
+            return Labeled.labels(values());
+        }
+    }
+
     static final double CUPS_TARGET = 2.0e9, EVOLUTION_TARGET_S = 60;
     /** Batch targets: network corrections per second, and their ratio to the exact correction's. */
     static final double BATCH_TARGET_PER_S = 1e7, BATCH_TARGET_RATIO = 4;
     /** Latency targets, as ratios to the exact correction's: a GMLP query, and a layered network's. */
     static final double GMLP_TARGET_RATIO = 1, LAYERED_TARGET_RATIO = 0.5;
-    static final List<String> PARTS = List.of("training", "batch", "query", "evolution");
     /** The default network: the irregular sample's Table I GMLP, bundled with the tool. */
     static final String SAMPLE_NET = "samples/nets/irregular-shoulder.net.json";
 
@@ -83,11 +97,11 @@ final class BenchCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        List<String> parts = only == null ? PARTS : only;
+        List<String> parts = only == null ? Part.labels() : only;
         for (String p : parts) {
-            if (!PARTS.contains(p)) {
-                throw new CliException(ExitCodes.USAGE, "--only takes " + String.join(", ", PARTS) + ", got '" + p
-                        + "'");
+            if (Labeled.fromLabel(Part.class, p) == null) {
+                throw new CliException(ExitCodes.USAGE, "--only takes " + String.join(", ", Part.labels())
+                        + ", got '" + p + "'");
             }
         }
         if (repetitions < 1) {
