@@ -392,6 +392,36 @@ class GenomeLayoutTest {
         return e;
     }
 
+    /**
+     * Section 2.2 of the paper: "The SGA generates blueprints for a random population of ANNs". At the default
+     * density the first generation's genomes (drawn as GeneticAlgorithm.start draws them) differ in structure, not
+     * only in their learn parameters; at density 1 they are the fully connected genome, as Table I's "pruned down
+     * from fully connected networks" has them.
+     */
+    @Test
+    void theDefaultFirstGenerationIsARandomPopulationAndDensityOneIsFullyConnected() {
+        GenomeLayout l = layout(EvolutionConfig.DEFAULT);
+        Rng rng = Rng.stream(EvolutionConfig.DEFAULT.seed(), 0);
+        java.util.Set<String> structures = new java.util.HashSet<>();
+        java.util.Set<Integer> linkCounts = new java.util.HashSet<>();
+        int population = EvolutionConfig.DEFAULT.population();
+        for (int i = 0; i < population; i++) {
+            BitGenome g = l.random(rng, EvolutionConfig.DEFAULT.initialDensity());
+            structures.add(g.toString().substring(9)); // after the 9 learn-parameter bits
+            linkCounts.add(Decoder.decode(l, g).links());
+        }
+        assertThat(EvolutionConfig.DEFAULT.initialDensity()).isEqualTo(0.95);
+        assertThat(structures).hasSize(population);
+        assertThat(linkCounts.size()).isGreaterThan(population / 2);
+
+        Topology full = Topology.complete(4, 20, 4, Activation.LOGISTIC, Activation.IDENTITY);
+        for (int i = 0; i < 5; i++) {
+            Phenotype ph = Decoder.decode(l, l.random(rng, 1.0));
+            assertThat(ph.links()).isEqualTo(full.linkCount());
+            assertThat(ph.hiddenNodes()).isEqualTo(20);
+        }
+    }
+
     private static GenomeLayout layout(EvolutionConfig e) {
         return new GenomeLayout(4, 4, e, TrainingConfig.DEFAULT);
     }

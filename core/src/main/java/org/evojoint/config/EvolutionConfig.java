@@ -48,7 +48,10 @@ import org.evojoint.network.Activation;
  *                             {@code [0, population - 1]}
  * @param lamarckian           whether offspring start from their first parent's trained weights
  * @param initialDensity       probability that a structure bit (and a hidden marker) is set in the initial
- *                             population, in [0, 1]; 1 gives fully connected networks that evolution prunes
+ *                             population, in [0, 1]: the first generation is a random population (the paper's
+ *                             section 2.2), by default a dense one (0.95, docs/results.md says why); 1 makes it
+ *                             copies of the fully connected network that evolution prunes (differing only in
+ *                             their learn parameters)
  * @param minEpochs            the smallest number of epochs the epoch gene encodes, in [0, {@code training.maxEpochs}]
  *                             (the run configuration checks the upper bound)
  * @param epochBits            bits of the epoch gene, in [1, 20]
@@ -62,10 +65,12 @@ public record EvolutionConfig(int generations, int population, int maxHidden, Co
                               double crossoverRate, OptionalDouble mutationRate, int elitism, boolean lamarckian,
                               double initialDensity, int minEpochs, int epochBits, long seed) {
 
-    /** Table I's settings. */
+    /**
+     * Table I's settings where it gives them, evojoint's elsewhere (among them the first generation's density).
+     */
     public static final EvolutionConfig DEFAULT = new EvolutionConfig(50, 20, 20, Connectivity.GMLP, 0, true, true,
             true, false, false, false, List.of(Activation.LOGISTIC, Activation.TANH, Activation.IDENTITY),
-            Activation.LOGISTIC, Activation.IDENTITY, 0.01, 2, 1.0, 0.8, OptionalDouble.empty(), 0, false, 1.0, 1, 9,
+            Activation.LOGISTIC, Activation.IDENTITY, 0.01, 2, 1.0, 0.8, OptionalDouble.empty(), 0, false, 0.95, 1, 9,
             1);
 
     public EvolutionConfig {
