@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.io.Json;
+import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -38,7 +39,9 @@ class CliBenchTest {
         assertThat(exact).isPositive();
         JsonNode nets = query.get("networks");
         assertThat(nets).hasSize(3);
-        assertThat(nets.get(0).get("links").asInt()).isEqualTo(365);
+        int sampleLinks = NetFile.read(CliRun.sample("nets/irregular-shoulder.net.json"))
+                .network().topology().linkCount();
+        assertThat(nets.get(0).get("links").asInt()).isEqualTo(sampleLinks);
         assertThat(nets.get(1).get("links").asInt()).isEqualTo(372);
         assertThat(nets.get(2).get("links").asInt()).isEqualTo(160);
         assertThat(nets.get(0).get("targetRatio").asDouble()).isEqualTo(1);
