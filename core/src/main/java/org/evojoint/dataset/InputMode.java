@@ -73,12 +73,23 @@ public enum InputMode implements Labeled {
 
     /** The network inputs for the first {@code n} orientations {@code q[c][i]} into {@code out[c][i]}. */
     public void netInputs(double[][] q, int n, Vec3 a, double[][] out) {
+        double[] q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
+        double[] o0 = out[0], o1 = out[1], o2 = out[2], o3 = out[3];
+        if (this == QUATERNION) {
+            System.arraycopy(q0, 0, o0, 0, n);
+            System.arraycopy(q1, 0, o1, 0, n);
+            System.arraycopy(q2, 0, o2, 0, n);
+            System.arraycopy(q3, 0, o3, 0, n);
+            return;
+        }
+        double ax = a.x(), ay = a.y(), az = a.z();
         double[] s = new double[4];
         for (int i = 0; i < n; i++) {
-            netInput(q[0][i], q[1][i], q[2][i], q[3][i], a, s, 0);
-            for (int c = 0; c < 4; c++) {
-                out[c][i] = s[c];
-            }
+            swing(q0[i], q1[i], q2[i], q3[i], ax, ay, az, s, 0);
+            o0[i] = s[0];
+            o1[i] = s[1];
+            o2[i] = s[2];
+            o3[i] = s[3];
         }
     }
 
@@ -103,11 +114,8 @@ public enum InputMode implements Labeled {
             out[off + 3] = sign * z;
             return;
         }
-        tw /= n;
-        tx /= n;
-        ty /= n;
-        tz /= n;
-        QuaternionArrays.multiply(w, x, y, z, tw, -tx, -ty, -tz, out, off);
+        double inv = 1 / n; // one division, not four: the batch path's throughput is bound by divisions
+        QuaternionArrays.multiply(w, x, y, z, tw * inv, -tx * inv, -ty * inv, -tz * inv, out, off);
         if (out[off] < 0) {
             for (int c = 0; c < 4; c++) {
                 out[off + c] = -out[off + c];
