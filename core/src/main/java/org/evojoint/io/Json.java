@@ -79,7 +79,7 @@ public final class Json {
             // Jackson would advise enabling a parser feature; the file is what needs changing
             String key = e.getProcessor() instanceof JsonParser p ? path(p.getParsingContext()) : "";
             reason = "JSON has no NaN or Infinity; " + (key.isEmpty() ? "a value" : key) + " is " + nonNumeric.group(1)
-                    + " (write a finite number, or leave the key out for its default)";
+                    + " (write a finite number instead)";
         }
         JsonLocation loc = e.getLocation();
         if (loc != null && loc.getLineNr() > 0) {
