@@ -36,10 +36,6 @@ final class Fixtures {
                 TargetKind.CORRECTION, OptionalDouble.of(share), seed);
     }
 
-    static DatasetSpec withSeed(DatasetSpec s, long seed) {
-        return s.toBuilder().seed(seed).build();
-    }
-
     static int negativeW(PatternSet set) {
         int k = 0;
         for (int i = 0; i < set.size(); i++) {
