@@ -4,14 +4,21 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
 import java.util.List;
+import java.util.Map;
 import java.util.function.BiFunction;
 
 import org.evojoint.constraint.ConeConstraint;
 import org.evojoint.constraint.Correction;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
+import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.Split;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.network.Activation;
+import org.evojoint.network.Network;
+import org.evojoint.network.Topology;
 import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.Vec3;
 import org.junit.jupiter.api.Test;
@@ -258,5 +265,25 @@ class MetricsTest {
         assertThat(r.meanAngularDeg()).isNaN();
         assertThat(r.confusion().total()).isZero();
         assertThat(r.confusion().accuracy()).isNaN();
+    }
+
+    @ParameterizedTest
+    @EnumSource(InputMode.class)
+    void everyNonEmptySplitIsEvaluatedAsAlone(InputMode mode) {
+        Topology t = Topology.layered(4, 3, 4, Activation.LOGISTIC, Activation.IDENTITY);
+        double[] p = new double[t.parameterCount()];
+        for (int i = 0; i < p.length; i++) {
+            p[i] = Math.sin(1 + i); // any fixed weights: the outputs need not be good, only the same
+        }
+        Network net = Network.of(t, p);
+        PatternSet train = patterns(TargetKind.CORRECTION), test = PatternSet.concat(train, train);
+        Dataset data = new Dataset(Map.of(Split.TRAIN, train, Split.TEST, test), Map.of());
+
+        Map<Split, ErrorReport> m = Metrics.evaluateSplits(net, data, TargetKind.CORRECTION, mode, AXIS, 1.0);
+
+        assertThat(m.keySet()).containsExactly(Split.TRAIN, Split.TEST);
+        assertThat(m.get(Split.TRAIN)).isEqualTo(Metrics.evaluate(net, train, TargetKind.CORRECTION, mode, AXIS, 1.0));
+        assertThat(m.get(Split.TEST)).isEqualTo(Metrics.evaluate(net, test, TargetKind.CORRECTION, mode, AXIS, 1.0));
+        assertThat(m.get(Split.TEST).patterns()).isEqualTo(12);
     }
 }

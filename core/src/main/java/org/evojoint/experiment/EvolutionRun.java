@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CancellationException;
@@ -298,21 +297,13 @@ public final class EvolutionRun implements AutoCloseable {
         Individual bestIndividual = end.best();
         Evaluation best = bestIndividual.evaluation();
         Network net = best.network().foldGains();
-        Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
-        metrics.put(Split.TRAIN, evaluate(config, net, data.train()));
-        metrics.put(Split.VALIDATION, evaluate(config, net, data.validation()));
-        if (!data.test().isEmpty()) {
-            metrics.put(Split.TEST, evaluate(config, net, data.test()));
-        }
+        // train and validation are never empty in an evolution; an empty test split is left out
+        Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(),
+                config.dataset().inputMode(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
         return new EvolutionResult(config.name(), completed, end.generation() + 1, config.evolution().population(),
                 config.evolution().seed(), config.dataset().seed(), end.bestGeneration(), best.fitness(),
                 bestIndividual.genome(), net, best.hidden(), best.links(), best.epochs(), best.epochBudget(),
                 best.initialStep(), metrics, end.elapsedSeconds(), threads, mutationRate, genomeBits);
-    }
-
-    private static ErrorReport evaluate(RunConfig config, Network net, PatternSet set) {
-        return Metrics.evaluate(net, set, config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
-                Metrics.DEFAULT_THRESHOLD_DEG);
     }
 
     /** The patterns the network is trained and scored on: those of the input mode ({@link InputMode#trainingSet}). */

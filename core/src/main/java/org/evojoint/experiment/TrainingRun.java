@@ -1,7 +1,6 @@
 package org.evojoint.experiment;
 
 import java.nio.file.Path;
-import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CancellationException;
@@ -73,14 +72,8 @@ public final class TrainingRun {
         }
         double seconds = (System.nanoTime() - t0) / 1e9;
         Network net = Network.of(t, r.params());
-        Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
-        for (Split s : Split.values()) {
-            PatternSet set = data.split(s);
-            if (!set.isEmpty()) {
-                metrics.put(s, Metrics.evaluate(net, set, config.dataset().target(), mode, config.limbAxis(),
-                        Metrics.DEFAULT_THRESHOLD_DEG));
-            }
-        }
+        Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(), mode,
+                config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
         TrainingSummary summary = new TrainingSummary(net, r.epochs(), r.stopped(), r.mse(), t.hiddenCount(),
                 t.linkCount(), seconds, metrics, r.trajectory());
         AtomicFiles.writeString(dir.resolve(EvolutionRun.CONFIG), ConfigWriter.toJsonString(config));

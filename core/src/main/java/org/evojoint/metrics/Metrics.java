@@ -1,7 +1,12 @@
 package org.evojoint.metrics;
 
+import java.util.EnumMap;
+import java.util.Map;
+
+import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.Split;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Network;
 import org.evojoint.quaternion.QuaternionArrays;
@@ -63,6 +68,22 @@ public final class Metrics {
                                        Vec3 limbAxis, double thresholdDeg) {
         double[][] in = mode.trainingSet(data, target, limbAxis).inputs();
         return evaluate(data, net.forward(in, data.size()), target, mode, limbAxis, thresholdDeg);
+    }
+
+    /**
+     * All measures of {@code net} on every non-empty split of {@code data}, fed as {@code mode} says, in split
+     * order; an empty split has no entry. What runs report and record in their net files.
+     */
+    public static Map<Split, ErrorReport> evaluateSplits(Network net, Dataset data, TargetKind target,
+                                                         InputMode mode, Vec3 limbAxis, double thresholdDeg) {
+        Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
+        for (Split s : Split.values()) {
+            PatternSet set = data.split(s);
+            if (!set.isEmpty()) {
+                metrics.put(s, evaluate(net, set, target, mode, limbAxis, thresholdDeg));
+            }
+        }
+        return metrics;
     }
 
     /**
