@@ -32,7 +32,10 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
     /** Largest split size accepted (patterns), to catch typos before they exhaust memory. */
     public static final int MAX_SPLIT = 10_000_000;
 
-    /** The defaults: swing sampling, 1000/500/1000 patterns, as sampled, corrections, no balancing, seed 1. */
+    /**
+     * The defaults: swing sampling, 1000/500/1000 patterns, as sampled, corrections, no balancing, seed 1, and
+     * networks fed the swing ({@link InputMode#SWING}).
+     */
     public static final DatasetSpec DEFAULT = new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
             HemisphereMode.AS_SAMPLED, TargetKind.CORRECTION, OptionalDouble.empty(), 1);
 
