@@ -14,6 +14,7 @@
   <modules>
     <module>core</module>
     <module>cli</module>
+    <module>gui</module>
     <module>bench</module>
   </modules>
 
@@ -33,6 +34,7 @@
     <jmh.version>1.37</jmh.version>
     <archunit.version>1.4.1</archunit.version>
     <slf4j.version>2.0.17</slf4j.version>
+    <javafx.version>21.0.12</javafx.version>
   </properties>
 
   <dependencyManagement>
@@ -41,6 +43,11 @@
         <groupId>org.evojoint</groupId>
         <artifactId>evojoint-core</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.openjfx</groupId>
+        <artifactId>javafx-base</artifactId>
+        <version>${javafx.version}</version>
       </dependency>
       <dependency>
         <groupId>org.ejml</groupId>
