@@ -178,12 +178,13 @@ public final class RunViewModel {
         return true;
     }
 
+    /** The {@code can*} flags first: a listener of the state that calls back in sees the new rules. */
     private void setState(RunState s) {
-        state.set(s);
         canStart.set(!s.isActive());
         canPause.set(s == RunState.RUNNING);
         canResume.set(s == RunState.PAUSING || s == RunState.PAUSED);
         canStop.set(s == RunState.RUNNING || s == RunState.PAUSING || s == RunState.PAUSED);
+        state.set(s);
     }
 
     /** The generation just completed: its chart point, its table, and the time left. */
