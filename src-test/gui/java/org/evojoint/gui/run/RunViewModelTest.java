@@ -128,6 +128,48 @@ class RunViewModelTest {
     }
 
     @Test
+    void aStoppedRunContinuesHereWithItsSavedGenerationsShown() {
+        RunConfig config = TinyConfigs.generations(3);
+        RunViewModel plain = inline();
+        plain.start(config, tmp.resolve("plain"), 1);
+        RunViewModel vm = inline();
+        ListChangeListener<GenerationPoint> stopper = ch -> {
+            if (vm.getSeries().size() == 1) {
+                vm.stop();
+            }
+        };
+        vm.getSeries().addListener(stopper);
+        Path dir = tmp.resolve("stopped");
+        vm.start(config, dir, 1);
+        vm.getSeries().removeListener(stopper);
+        List<Integer> firstShown = new ArrayList<>();
+        vm.getSeries().addListener((ListChangeListener<GenerationPoint>) ch -> {
+            if (firstShown.isEmpty() && !vm.getSeries().isEmpty()) { // after the clearing at the start
+                firstShown.add(vm.getSeries().size());
+            }
+        });
+
+        assertThat(vm.continueRun(dir, 2)).isTrue();
+
+        assertThat(vm.getState()).isEqualTo(RunState.COMPLETED);
+        assertThat(firstShown).containsExactly(1); // the checkpoint's generation, before the run continues
+        assertThat(vm.getSeries()).isEqualTo(plain.getSeries());
+        assertThat(vm.getMembers()).isEqualTo(plain.getMembers());
+        assertThat(Files.exists(dir.resolve(EvolutionRun.BEST_NET))).isTrue();
+    }
+
+    @Test
+    void continuingWhatIsNoRunFailsWithTheCliMessage() {
+        RunViewModel vm = inline();
+        Path missing = tmp.resolve("missing");
+
+        vm.continueRun(missing, 1);
+
+        assertThat(vm.getState()).isEqualTo(RunState.FAILED);
+        assertThat(vm.errorProperty().get()).contains(missing.toString()).contains("no such run directory");
+    }
+
+    @Test
     void illegalTransitionsAreRefusedAndChangeNothing() {
         RunViewModel vm = inline();
         assertThat(vm.pause()).isFalse();

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Supplier;
 
 import javafx.beans.property.ReadOnlyBooleanProperty;
 import javafx.beans.property.ReadOnlyBooleanWrapper;
@@ -95,6 +96,31 @@ public final class RunViewModel {
         if (!canStart.get()) {
             return false;
         }
+        launch(dir, threads, () -> EvolutionRun.create(config, dir, false));
+        return true;
+    }
+
+    /**
+     * Continues the run in {@code dir} (one stopped here or by the CLI, or interrupted) from its last
+     * checkpoint, as {@code evojoint resume DIR} does: the series and the table first show the generations the
+     * checkpoint holds. A directory that is not a run, or that another run is writing, ends in
+     * {@link RunState#FAILED} with the CLI's message.
+     *
+     * @return false, changing nothing, when a run is active
+     * @throws IllegalArgumentException when {@code threads < 1} or {@code dir} is null
+     */
+    public boolean continueRun(Path dir, int threads) {
+        if (dir == null || threads < 1) {
+            throw new IllegalArgumentException("continuing a run needs its directory and at least one thread");
+        }
+        if (!canStart.get()) {
+            return false;
+        }
+        launch(dir, threads, () -> EvolutionRun.open(dir));
+        return true;
+    }
+
+    private void launch(Path dir, int threads, Supplier<EvolutionRun> opener) {
         int id = ++runId;
         RunControl c = new RunControl();
         control = c;
@@ -104,23 +130,41 @@ public final class RunViewModel {
         error.set("");
         eta.set("");
         generation.set(-1);
-        generations.set(config.evolution().generations());
+        generations.set(0);
         individualsDone.set(0);
-        individualsTotal.set(config.evolution().population());
+        individualsTotal.set(0);
         sessionSeconds = 0;
         sessionGenerations = 0;
         directory.set(dir);
         setState(RunState.RUNNING);
         Listener listener = new Listener(id);
-        background.execute(() -> evolve(id, config, dir, threads, c, listener));
-        return true;
+        background.execute(() -> evolve(id, opener, threads, c, listener));
     }
 
-    /** Runs the evolution (on the background thread) and posts how it ended. */
-    private void evolve(int id, RunConfig config, Path dir, int threads, RunControl c, Listener listener) {
+    /** Opens the run, shows what its checkpoint holds, runs it (on the background thread), posts how it ended. */
+    private void evolve(int id, Supplier<EvolutionRun> opener, int threads, RunControl c, Listener listener) {
         RunState end;
         String message = "";
-        try (EvolutionRun run = EvolutionRun.create(config, dir, false)) {
+        try (EvolutionRun run = opener.get()) {
+            int total = run.config().evolution().generations();
+            int population = run.config().evolution().population();
+            EvolutionState saved = run.checkpoint();
+            List<GenerationPoint> points = new ArrayList<>();
+            List<MemberRow> rows = List.of();
+            if (saved != null) {
+                saved.history().forEach(g -> points.add(GenerationPoint.of(g)));
+                rows = MemberRow.of(saved.lastGeneration());
+            }
+            List<MemberRow> savedRows = rows;
+            listener.post(() -> {
+                generations.set(total);
+                individualsTotal.set(population);
+                series.setAll(points);
+                members.setAll(savedRows);
+                if (saved != null) {
+                    generation.set(saved.generation());
+                }
+            });
             EvolutionResult result = run.run(threads, listener, c);
             end = result.completed() ? RunState.COMPLETED : RunState.STOPPED;
         } catch (CancellationException e) { // stopped before its first generation completed
@@ -230,7 +274,7 @@ public final class RunViewModel {
             this.id = id;
         }
 
-        private void post(Runnable r) {
+        void post(Runnable r) {
             ui.execute(() -> {
                 if (id == runId) {
                     r.run();
