@@ -170,6 +170,31 @@ class RunViewModelTest {
     }
 
     @Test
+    void aPausedRunCanBeStopped() {
+        RunViewModel vm = inline();
+        List<RunState> states = new ArrayList<>();
+        vm.stateProperty().addListener((o, a, b) -> {
+            states.add(b);
+            if (b == RunState.PAUSED) {
+                assertThat(vm.canStopProperty().get()).isTrue();
+                assertThat(vm.stop()).isTrue();
+            }
+        });
+        vm.getSeries().addListener((ListChangeListener<GenerationPoint>) ch -> {
+            if (vm.getSeries().size() == 1) {
+                vm.pause();
+            }
+        });
+
+        vm.start(TinyConfigs.generations(3), tmp.resolve("run"), 1);
+
+        assertThat(states).containsExactly(RunState.RUNNING, RunState.PAUSING, RunState.PAUSED, RunState.STOPPING,
+                RunState.STOPPED);
+        assertThat(vm.getSeries()).hasSize(1);
+        assertThat(vm.etaProperty().get()).isEmpty();
+    }
+
+    @Test
     void illegalTransitionsAreRefusedAndChangeNothing() {
         RunViewModel vm = inline();
         assertThat(vm.pause()).isFalse();

@@ -181,9 +181,7 @@ public final class RunViewModel {
         ui.execute(() -> {
             if (id == runId) {
                 error.set(finalMessage);
-                if (finalState == RunState.COMPLETED) {
-                    eta.set("");
-                }
+                eta.set(""); // nothing is left to wait for
                 setState(finalState);
             }
         });
