@@ -7,6 +7,8 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
 import org.evojoint.config.ConfigException;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
@@ -52,6 +54,30 @@ class SetupViewModelTest {
         m.populationProperty().set(30);
         assertThat(m.errors()).isEmpty();
         assertThat(m.config().orElseThrow().evolution().population()).isEqualTo(30);
+    }
+
+    @Test
+    void everyEditedSectionGivesTheCliMessageForItsKey() {
+        record Case(String section, String key, double value, java.util.function.Consumer<SetupViewModel> edit) {
+        }
+        List<Case> cases = List.of(
+                new Case("constraint", "radiusDeg", 200, m -> m.coneRadiusDegProperty().set(200)),
+                new Case("dataset", "train", 0, m -> m.trainProperty().set(0)),
+                new Case("dataset", "invalidShare", 1.5, m -> m.invalidShareProperty().set(1.5)),
+                new Case("evolution", "initialDensity", 2, m -> m.initialDensityProperty().set(2)),
+                new Case("evolution", "hiddenLayers", 21, m -> m.hiddenLayersProperty().set(21)),
+                new Case("evolution", "regularizationWeight", -1, m -> m.regularizationWeightProperty().set(-1)),
+                new Case("training", "stopError", -1, m -> m.stopErrorProperty().set(-1)),
+                new Case("training", "initialStep", -1, m -> m.initialStepProperty().set(-1)));
+        for (Case c : cases) {
+            ObjectNode root = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+            ((ObjectNode) root.get(c.section())).put(c.key(), c.value());
+            String cli = messageOf(root.toString());
+            SetupViewModel m = new SetupViewModel();
+            c.edit().accept(m);
+            assertThat(m.errors()).as(cli).hasSize(1);
+            assertThat(m.errors().values()).as(c.key()).containsExactly(cli);
+        }
     }
 
     @Test
@@ -106,6 +132,9 @@ class SetupViewModelTest {
             assertThat(m.load(p)).as(p.toString()).isTrue();
             assertThat(m.config()).as(p.toString()).contains(ConfigReader.read(p));
             assertThat(m.dirtyProperty().get()).isFalse();
+            // an edit keeps every key the form does not edit (description, activations, RPROP constants, ...)
+            m.generationsProperty().set(3);
+            assertThat(m.config()).contains(ConfigReader.read(p).toBuilder().evolution(e -> e.generations(3)).build());
         }
     }
 

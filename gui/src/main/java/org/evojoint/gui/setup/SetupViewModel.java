@@ -167,7 +167,9 @@ public final class SetupViewModel {
             shape.set(cc.shape());
             coneCenter.set(cc.center());
             polygonCenter.set(cc.center());
-            coneRadiusDeg.set(cc instanceof ConstraintConfig.Cone cone ? cone.radiusDeg() : 45);
+            // the other shape's keys start from this one's centre (and the default radius), for a switch of shape
+            coneRadiusDeg.set(cc instanceof ConstraintConfig.Cone cone ? cone.radiusDeg()
+                    : ((ConstraintConfig.Cone) DEFAULT.constraint()).radiusDeg());
             vertices.setAll(cc instanceof ConstraintConfig.Polygon p ? p.vertices() : List.of());
             DatasetSpec d = c.dataset();
             sampler.set(d.sampler());
