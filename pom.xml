@@ -35,6 +35,8 @@
     <archunit.version>1.4.1</archunit.version>
     <slf4j.version>2.0.17</slf4j.version>
     <javafx.version>21.0.12</javafx.version>
+    <testfx.version>4.0.18</testfx.version>
+    <monocle.version>17.0.10</monocle.version>
   </properties>
 
   <dependencyManagement>
@@ -48,6 +50,31 @@
         <groupId>org.openjfx</groupId>
         <artifactId>javafx-base</artifactId>
         <version>${javafx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.openjfx</groupId>
+        <artifactId>javafx-controls</artifactId>
+        <version>${javafx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.openjfx</groupId>
+        <artifactId>javafx-graphics</artifactId>
+        <version>${javafx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.testfx</groupId>
+        <artifactId>testfx-junit5</artifactId>
+        <version>${testfx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.testfx</groupId>
+        <artifactId>testfx-core</artifactId>
+        <version>${testfx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.testfx</groupId>
+        <artifactId>openjfx-monocle</artifactId>
+        <version>${monocle.version}</version>
       </dependency>
       <dependency>
         <groupId>org.ejml</groupId>

@@ -23,6 +23,12 @@ class GuiLayeringTest {
             .because("ViewModels are tested without starting JavaFX");
 
     @ArchTest
+    static final ArchRule sharedStateNeedsNoToolkit = noClasses().that()
+            .resideInAnyPackage("org.evojoint.gui.workspace..", "org.evojoint.gui.common..")
+            .should().dependOnClassesThat().resideInAnyPackage("javafx.scene..", "javafx.application..")
+            .because("the workspace and the common adapters are used by ViewModels and their tests");
+
+    @ArchTest
     static final ArchRule theCoreUsesNoGuiCode = noClasses().that().resideOutsideOfPackage("org.evojoint.gui..")
             .should().dependOnClassesThat().resideInAnyPackage("org.evojoint.gui..", "javafx..")
             .because("the core is shared by every front end");
