@@ -63,6 +63,21 @@
 
   <build>
     <testSourceDirectory>${evojoint.testRoot}/gui/java</testSourceDirectory>
+    <resources>
+      <!-- version.properties (Help, About) -->
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+      </resource>
+      <!-- the sample configurations, for File, New from sample wherever the jar runs -->
+      <resource>
+        <directory>${project.basedir}/../samples</directory>
+        <includes>
+          <include>*.json</include>
+        </includes>
+        <targetPath>org/evojoint/gui/samples</targetPath>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
