@@ -27,13 +27,20 @@ public final class EvojointApp extends Application {
     public void start(Stage stage) {
         Workspace workspace = new Workspace(FxThread.get(), Background.daemonPool());
         MainWindow window = MainWindow.forApplication(workspace, stage, getHostServices()::showDocument);
-        // a bug in a view must not end in a stack trace on the console and a dead window: say it in one line
-        Thread.currentThread().setUncaughtExceptionHandler((t, e) -> window.model().report(e));
+        reportUncaughtErrors(window);
         show(stage, window);
         List<String> args = getParameters().getRaw();
         if (!args.isEmpty()) {
             window.model().open(Path.of(args.get(0)));
         }
+    }
+
+    /**
+     * Makes an exception that escapes an event handler on the calling (JavaFX application) thread a one-line message
+     * in the window's status bar: a bug in a view must not end in a stack trace on the console.
+     */
+    static void reportUncaughtErrors(MainWindow window) {
+        Thread.currentThread().setUncaughtExceptionHandler((t, e) -> window.model().report(e));
     }
 
     /** Shows the window at its default size, or the screen's when that is smaller. */
