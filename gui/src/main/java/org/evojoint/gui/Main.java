@@ -3,6 +3,8 @@ package org.evojoint.gui;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.logging.Level;
+import java.util.logging.Logger;
 
 import org.evojoint.gui.app.EvojointApp;
 
@@ -26,6 +28,9 @@ public final class Main {
             The window needs a display (DISPLAY); on a machine without one run it under xvfb-run.
             JVM options go in EVOJOINT_JAVA_OPTS (default -Dprism.forceGPU=true, see docs/gui.md).""";
 
+    /** Held so that its level stays set (loggers are weakly referenced). */
+    private static final Logger QUIET_TOOLKIT_LOG = Logger.getLogger("javafx");
+
     private Main() {
     }
 
@@ -35,6 +40,9 @@ public final class Main {
         if (code >= 0) {
             System.exit(code);
         }
+        // From a fat jar JavaFX is on the class path, which it supports but warns about at every start ("Unsupported
+        // JavaFX configuration: classes were loaded from 'unnamed module'"): a line that only worries a user.
+        QUIET_TOOLKIT_LOG.setLevel(Level.SEVERE);
         try {
             EvojointApp.main(args);
         } catch (RuntimeException e) { // the toolkit could not start (a display that refuses the connection, ...)

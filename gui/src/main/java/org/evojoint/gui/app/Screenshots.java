@@ -80,6 +80,7 @@ public final class Screenshots {
             }
             check(fx(() -> model.openNet(run.resolve(EvolutionRun.BEST_NET))), model);
             fx(() -> selectBest(ws, run));
+            fx(() -> model.info("the regular sample, a 6-generation run of 8 networks, and its best net"));
             Thread.sleep(SETTLE_MILLIS); // the dataset regenerated for the edited sizes, on the background
             int tabs = fx(() -> window.tabs().getTabs().size());
             if (tabs == 0) {
@@ -99,6 +100,7 @@ public final class Screenshots {
             }
         } finally {
             Platform.exit();
+            delete(scratch);
         }
         System.exit(0);
     }
@@ -151,6 +153,14 @@ public final class Screenshots {
                     g.number(), 1));
         });
         return true;
+    }
+
+    private static void delete(Path dir) throws IOException {
+        try (var files = Files.walk(dir)) {
+            for (Path p : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(p);
+            }
+        }
     }
 
     private static void check(boolean ok, MainViewModel model) {
