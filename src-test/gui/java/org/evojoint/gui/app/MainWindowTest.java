@@ -174,6 +174,28 @@ class MainWindowTest {
     }
 
     @Test
+    void quittingDuringARunAsksAndStopsIt(FxRobot robot) {
+        Workspace ws = window.workspace();
+        robot.interact(() -> {
+            dialogs.answer(dir.resolve("run-quit"));
+            item(robot, "Run", "run-start").fire();
+        });
+        assertThat(ws.run().getState()).isEqualTo(RunState.RUNNING);
+
+        dialogs.answerQuit(false);
+        robot.interact(() -> item(robot, "File", "quit").fire());
+        assertThat(stage.isShowing()).isTrue();
+        assertThat(ws.run().getState()).isEqualTo(RunState.RUNNING);
+
+        dialogs.answerQuit(true);
+        robot.interact(() -> stage.fireEvent(new WindowEvent(stage, WindowEvent.WINDOW_CLOSE_REQUEST)));
+        assertThat(stage.isShowing()).isFalse();
+        assertThat(ws.run().getState()).isEqualTo(RunState.STOPPING);
+        assertThat(dialogs.asked).containsExactly("run directory run-20261214-213005", "quit while running run-quit",
+                "quit while running run-quit");
+    }
+
+    @Test
     void errorsReachTheStatusBarAsOneLine(FxRobot robot) {
         robot.interact(() -> window.model().open(dir.resolve("missing.json")));
         Label status = robot.lookup("#status").queryAs(Label.class);

@@ -12,6 +12,7 @@ final class ScriptedDialogs implements Dialogs {
 
     final Deque<UnsavedChoice> unsavedAnswers = new ArrayDeque<>();
     final Deque<Optional<Path>> pathAnswers = new ArrayDeque<>();
+    final Deque<Boolean> quitAnswers = new ArrayDeque<>();
     final List<String> asked = new ArrayList<>();
 
     ScriptedDialogs answer(UnsavedChoice c) {
@@ -31,6 +32,20 @@ final class ScriptedDialogs implements Dialogs {
             throw new AssertionError("unexpected question: unsaved changes in " + document);
         }
         return unsavedAnswers.remove();
+    }
+
+    ScriptedDialogs answerQuit(boolean quit) {
+        quitAnswers.add(quit);
+        return this;
+    }
+
+    @Override
+    public boolean quitWhileRunning(Path dir) {
+        asked.add("quit while running " + dir.getFileName());
+        if (quitAnswers.isEmpty()) {
+            throw new AssertionError("unexpected question: quit while a run writes " + dir);
+        }
+        return quitAnswers.remove();
     }
 
     @Override

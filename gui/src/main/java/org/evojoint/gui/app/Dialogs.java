@@ -21,6 +21,12 @@ public interface Dialogs {
     /** An existing directory to read. */
     Optional<Path> openDirectory(String title);
 
+    /**
+     * Whether to quit while a run writes {@code dir} (quitting stops it; its last completed generation stays on disk
+     * for {@code evojoint resume}).
+     */
+    boolean quitWhileRunning(Path dir);
+
     /** The directory a new run writes to, starting from {@code suggested}; the user may edit it. */
     Optional<Path> runDirectory(Path suggested);
 }

@@ -19,6 +19,8 @@ final class FxDialogs implements Dialogs {
     private static final FileChooser.ExtensionFilter ALL = new FileChooser.ExtensionFilter("All files", "*");
 
     private final Window owner;
+    /** Where the last file or directory was chosen: the next chooser starts there. */
+    private File lastDirectory = new File(System.getProperty("user.dir"));
 
     FxDialogs(Window owner) {
         this.owner = owner;
@@ -46,20 +48,24 @@ final class FxDialogs implements Dialogs {
             c.setInitialDirectory(abs.getParent().toFile());
         }
         c.setInitialFileName(abs.getFileName().toString());
-        return path(c.showSaveDialog(owner));
+        return remember(c.showSaveDialog(owner));
     }
 
     @Override
     public Optional<Path> openFile(String title) {
-        return path(chooser(title).showOpenDialog(owner));
+        return remember(chooser(title).showOpenDialog(owner));
     }
 
     @Override
     public Optional<Path> openDirectory(String title) {
         DirectoryChooser c = new DirectoryChooser();
         c.setTitle(title);
-        c.setInitialDirectory(new File(System.getProperty("user.dir")));
-        return path(c.showDialog(owner));
+        c.setInitialDirectory(start());
+        File dir = c.showDialog(owner);
+        if (dir != null && dir.getParentFile() != null) {
+            lastDirectory = dir.getParentFile();
+        }
+        return Optional.ofNullable(dir).map(File::toPath);
     }
 
     @Override
@@ -73,15 +79,34 @@ final class FxDialogs implements Dialogs {
         return d.showAndWait().map(String::strip).filter(s -> !s.isEmpty()).map(Path::of);
     }
 
-    private static FileChooser chooser(String title) {
+    @Override
+    public boolean quitWhileRunning(Path dir) {
+        ButtonType quit = new ButtonType("Stop and quit", ButtonBar.ButtonData.OK_DONE);
+        Alert a = new Alert(Alert.AlertType.CONFIRMATION, "", quit, ButtonType.CANCEL);
+        a.initOwner(owner);
+        a.setTitle("A run is active");
+        a.setHeaderText("An evolution is running in " + dir + ".");
+        a.setContentText("Quitting stops it. The generations it completed stay in the directory, and"
+                + " ./evojoint resume " + dir + " continues it.");
+        return a.showAndWait().orElse(ButtonType.CANCEL) == quit;
+    }
+
+    private FileChooser chooser(String title) {
         FileChooser c = new FileChooser();
         c.setTitle(title);
         c.getExtensionFilters().addAll(JSON, ALL);
-        c.setInitialDirectory(new File(System.getProperty("user.dir")));
+        c.setInitialDirectory(start());
         return c;
     }
 
-    private static Optional<Path> path(File f) {
+    private File start() {
+        return lastDirectory.isDirectory() ? lastDirectory : new File(System.getProperty("user.dir"));
+    }
+
+    private Optional<Path> remember(File f) {
+        if (f != null && f.getParentFile() != null) {
+            lastDirectory = f.getParentFile();
+        }
         return Optional.ofNullable(f).map(File::toPath);
     }
 }

@@ -301,6 +301,23 @@ public final class MainViewModel {
         };
     }
 
+    /**
+     * Whether the window may close: unsaved changes saved or discarded ({@link #mayDiscardChanges()}), and an active
+     * run, if any, confirmed to be stopped (which is asked for here; its checkpoint stays resumable).
+     */
+    public boolean mayQuit() {
+        if (!mayDiscardChanges()) {
+            return false;
+        }
+        if (workspace.run().getState().isActive()) {
+            if (!dialogs.quitWhileRunning(workspace.run().directoryProperty().get())) {
+                return false;
+            }
+            workspace.run().stop();
+        }
+        return true;
+    }
+
     /** Writes the shown net to {@code file} atomically, as {@code evojoint evolve} writes best-net.json. */
     public boolean exportNet(Path file) {
         ShownNet net = workspace.netProperty().get();

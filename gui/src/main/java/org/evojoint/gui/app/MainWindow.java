@@ -19,7 +19,7 @@ import org.evojoint.gui.workspace.Workspace;
 /**
  * The main window's content: the menu bar, one tab per view, and a status bar with the last message or error.
  * Views are added with {@link #addView}; the View menu follows the tabs. Closing the window (its close button or
- * File, Quit) asks before unsaved changes are lost.
+ * File, Quit) asks before unsaved changes are lost and before a running evolution is stopped.
  */
 public final class MainWindow {
 
@@ -40,8 +40,11 @@ public final class MainWindow {
     }
 
     private MainWindow(Workspace workspace, Stage stage, Consumer<String> documentOpener) {
-        this(MainViewModel.forApplication(workspace, new FxDialogs(stage)), new FxDialogs(stage), stage,
-                documentOpener);
+        this(workspace, new FxDialogs(stage), stage, documentOpener);
+    }
+
+    private MainWindow(Workspace workspace, FxDialogs dialogs, Stage stage, Consumer<String> documentOpener) {
+        this(MainViewModel.forApplication(workspace, dialogs), dialogs, stage, documentOpener);
     }
 
     /**
@@ -62,7 +65,7 @@ public final class MainWindow {
         stage.setMinWidth(MIN_WIDTH);
         stage.setMinHeight(MIN_HEIGHT);
         stage.setOnCloseRequest(e -> {
-            if (!model.mayDiscardChanges()) {
+            if (!model.mayQuit()) {
                 e.consume();
             }
         });
@@ -111,9 +114,9 @@ public final class MainWindow {
         return tab;
     }
 
-    /** File, Quit: closes the window unless the user cancels at unsaved changes. */
+    /** File, Quit: closes the window unless the user cancels at unsaved changes or at a run still running. */
     public boolean quit() {
-        if (!model.mayDiscardChanges()) {
+        if (!model.mayQuit()) {
             return false;
         }
         stage.close();

@@ -115,6 +115,11 @@ public final class Screenshots {
             }
 
             @Override
+            public boolean quitWhileRunning(Path dir) {
+                return true;
+            }
+
+            @Override
             public Optional<Path> saveFile(String title, Path suggested) {
                 return Optional.empty();
             }
