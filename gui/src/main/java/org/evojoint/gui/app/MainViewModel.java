@@ -3,17 +3,12 @@ package org.evojoint.gui.app;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Clock;
-import java.time.LocalDateTime;
-import java.time.format.DateTimeFormatter;
 import java.util.List;
 import java.util.Optional;
-import java.util.TreeMap;
 
 import javafx.beans.Observable;
-import javafx.beans.binding.Bindings;
 import javafx.beans.binding.BooleanBinding;
 import javafx.beans.property.ReadOnlyBooleanProperty;
-import javafx.beans.property.ReadOnlyBooleanWrapper;
 import javafx.beans.property.ReadOnlyObjectProperty;
 import javafx.beans.property.ReadOnlyObjectWrapper;
 import javafx.beans.property.ReadOnlyStringProperty;
@@ -23,7 +18,6 @@ import javafx.collections.ObservableList;
 
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.ErrorMessages;
-import org.evojoint.gui.run.RunState;
 import org.evojoint.gui.setup.SetupViewModel;
 import org.evojoint.gui.workspace.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
@@ -37,7 +31,6 @@ import org.evojoint.netfile.NetFile;
  */
 public final class MainViewModel {
 
-    private static final DateTimeFormatter RUN_STAMP = DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss");
 
     private static final String NO_NET =
             "there is no net to export: open a net or a run directory, or select an individual of a run";
@@ -47,18 +40,16 @@ public final class MainViewModel {
     private final Dialogs dialogs;
     private final RecentFiles recentStore;
     private final Path workingDirectory;
-    private final Clock clock;
     private final DatasetUpdater datasets;
+    private final StatusLine status = new StatusLine();
+    private final RunActions runs;
 
     private final ReadOnlyObjectWrapper<Path> currentFile = new ReadOnlyObjectWrapper<>(this, "currentFile");
     /** Where an unsaved configuration came from ("new", "sample regular-cone-20.json", "run runs/x"). */
     private final ReadOnlyStringWrapper origin = new ReadOnlyStringWrapper(this, "origin", "new");
     private final ReadOnlyStringWrapper title = new ReadOnlyStringWrapper(this, "title");
-    private final ReadOnlyStringWrapper status = new ReadOnlyStringWrapper(this, "status", "");
-    private final ReadOnlyBooleanWrapper statusIsError = new ReadOnlyBooleanWrapper(this, "statusIsError");
     private final ObservableList<Path> recent = FXCollections.observableArrayList();
     private final ObservableList<Path> recentView = FXCollections.unmodifiableObservableList(recent);
-    private final BooleanBinding canStart;
     private final BooleanBinding canExport;
     private boolean loading; // true while a file replaces the setup: its property changes are not edits
 
@@ -76,11 +67,9 @@ public final class MainViewModel {
         this.dialogs = dialogs;
         this.recentStore = recent;
         this.workingDirectory = workingDirectory.toAbsolutePath();
-        this.clock = clock;
-        this.datasets = new DatasetUpdater(workspace, debounceMillis, this::fail);
+        this.datasets = new DatasetUpdater(workspace, debounceMillis, status::fail);
+        this.runs = new RunActions(workspace, dialogs, status, this.workingDirectory, clock, this::baseName);
         this.recent.setAll(recent.list());
-        canStart = Bindings.createBooleanBinding(() -> setup.validProperty().get()
-                && workspace.run().canStartProperty().get(), setup.validProperty(), workspace.run().canStartProperty());
         canExport = workspace.netProperty().isNotNull();
         for (Observable o : new Observable[] {setup.nameProperty(), setup.dirtyProperty(), currentFile, origin}) {
             o.addListener(x -> updateTitle());
@@ -93,22 +82,6 @@ public final class MainViewModel {
                 }
             });
         }
-        workspace.run().stateProperty().addListener((o, was, now) -> {
-            Path runDir = workspace.run().directoryProperty().get();
-            if (now == RunState.COMPLETED) {
-                info("the run in " + runDir + " completed");
-            } else if (now == RunState.STOPPED) {
-                info("the run in " + runDir + " stopped at its last checkpoint; evojoint resume " + runDir
-                        + " continues it");
-            } else if (now == RunState.PAUSED) {
-                info("the run in " + runDir + " is paused after generation " + workspace.run().generationProperty().get());
-            }
-        });
-        workspace.run().errorProperty().addListener((o, was, now) -> {
-            if (now != null && !now.isEmpty()) {
-                fail("run: " + now);
-            }
-        });
     }
 
     /** The application's model: recent files in {@link RecentFiles#defaultStore()}, runs under the working directory. */
@@ -306,16 +279,7 @@ public final class MainViewModel {
      * run, if any, confirmed to be stopped (which is asked for here; its checkpoint stays resumable).
      */
     public boolean mayQuit() {
-        if (!mayDiscardChanges()) {
-            return false;
-        }
-        if (workspace.run().getState().isActive()) {
-            if (!dialogs.quitWhileRunning(workspace.run().directoryProperty().get())) {
-                return false;
-            }
-            workspace.run().stop();
-        }
-        return true;
+        return mayDiscardChanges() && runs.mayQuit();
     }
 
     /** Writes the shown net to {@code file} atomically, as {@code evojoint evolve} writes best-net.json. */
@@ -345,46 +309,29 @@ public final class MainViewModel {
 
     /** {@code runs/<configuration name>-<yyyyMMdd-HHmmss>} under the working directory. */
     public Path defaultRunDirectory() {
-        return workingDirectory.resolve("runs").resolve(baseName() + "-" + LocalDateTime.now(clock).format(RUN_STAMP));
+        return runs.defaultRunDirectory();
     }
 
     /** Asks for the run directory (offering {@link #defaultRunDirectory()}), then starts the evolution there. */
     public boolean startRun() {
-        if (!setup.validProperty().get()) {
-            return fail("the configuration is not valid: " + String.join("; ", new TreeMap<>(setup.errors()).values()));
-        }
-        Optional<Path> dir = dialogs.runDirectory(defaultRunDirectory());
-        return dir.isPresent() && startRun(dir.get());
+        return runs.startRun();
     }
 
     /** Starts an evolution of the edited configuration in {@code dir} (a new or empty directory). */
     public boolean startRun(Path dir) {
-        workspace.runDirectoryProperty().set(dir);
-        if (!workspace.startRun()) {
-            return fail(setup.validProperty().get() ? "a run is already active: stop it first"
-                    : "the configuration is not valid: " + String.join("; ", new TreeMap<>(setup.errors()).values()));
-        }
-        RunState now = workspace.run().getState();
-        if (now == RunState.FAILED) {
-            return false; // its message is in the status line already
-        }
-        return now.isActive() ? info("started a run in " + dir) : true;
+        return runs.startRun(dir);
     }
 
     // ---- status
 
     /** Shows {@code message} as the status line (not an error); returns true, for the actions' results. */
     public boolean info(String message) {
-        status.set(message);
-        statusIsError.set(false);
-        return true;
+        return status.info(message);
     }
 
     /** Shows a one-line error as the status line; returns false, for the actions' results. */
     public boolean fail(String message) {
-        status.set(message == null ? "" : message.strip().replaceAll("\\s*\\R\\s*", " "));
-        statusIsError.set(true);
-        return false;
+        return status.fail(message);
     }
 
     /** Shows {@code t} as one line (uncaught exceptions of the UI thread end here). */
@@ -445,11 +392,11 @@ public final class MainViewModel {
 
     /** The last message or error, one line. */
     public ReadOnlyStringProperty statusProperty() {
-        return status.getReadOnlyProperty();
+        return status.textProperty();
     }
 
     public ReadOnlyBooleanProperty statusIsErrorProperty() {
-        return statusIsError.getReadOnlyProperty();
+        return status.errorProperty();
     }
 
     /** Recently opened files and run directories that still exist, most recent first. */
@@ -459,7 +406,7 @@ public final class MainViewModel {
 
     /** Run, Start is possible: the configuration is valid and no run is active. */
     public BooleanBinding canStartProperty() {
-        return canStart;
+        return runs.canStartProperty();
     }
 
     /** File, Export net is possible: a net is shown. */

@@ -4,11 +4,14 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.time.Clock;
+import java.util.Comparator;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
 
 import javax.imageio.ImageIO;
 
@@ -153,7 +156,7 @@ public final class Screenshots {
         RunView view = RunView.read(run);
         RunConfig c = view.config();
         view.lastGeneration().ifPresent(g -> {
-            Member best = g.members().stream().max((a, b) -> Double.compare(a.fitness(), b.fitness())).orElseThrow();
+            Member best = g.members().stream().max(Comparator.comparingDouble(Member::fitness)).orElseThrow();
             ws.memberProperty().set(new ShownMember(best, new GenomeLayout(4, 4, c.evolution(), c.training()),
                     g.number(), 1));
         });
@@ -161,8 +164,8 @@ public final class Screenshots {
     }
 
     private static void delete(Path dir) throws IOException {
-        try (var files = Files.walk(dir)) {
-            for (Path p : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+        try (Stream<Path> files = Files.walk(dir)) {
+            for (Path p : files.sorted(Comparator.reverseOrder()).toList()) {
                 Files.deleteIfExists(p);
             }
         }
@@ -194,7 +197,6 @@ public final class Screenshots {
         b.setRGB(0, 0, w, h, argb, 0, w);
         Path tmp = file.resolveSibling(file.getFileName() + ".tmp");
         ImageIO.write(b, "png", tmp.toFile());
-        Files.move(tmp, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
-                java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+        Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
     }
 }
