@@ -68,8 +68,9 @@ class LauncherTest {
         PrintStream o = new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8);
         assertThat(Main.check(new String[] {"a", "b"}, o, e)).isEqualTo(2);
         assertThat(Main.check(new String[] {"--fullscreen"}, o, e)).isEqualTo(2);
+        String nl = System.lineSeparator();
         assertThat(err.toString(StandardCharsets.UTF_8)).isEqualTo(
-                "evojoint gui: give at most one path (see evojoint gui --help)" + System.lineSeparator()
-                        + "evojoint gui: unknown option --fullscreen (see evojoint gui --help)" + System.lineSeparator());
+                "evojoint gui: give at most one path (see evojoint gui --help)" + nl
+                        + "evojoint gui: unknown option --fullscreen (see evojoint gui --help)" + nl);
     }
 }

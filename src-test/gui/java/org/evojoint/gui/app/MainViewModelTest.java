@@ -70,7 +70,8 @@ class MainViewModelTest {
 
         assertThat(model.newFromSample(sample)).isTrue();
         assertThat(model.currentFileProperty().get()).isNull();
-        assertThat(model.titleProperty().get()).isEqualTo("irregular-shoulder — unsaved, sample irregular-shoulder.json");
+        assertThat(model.titleProperty().get())
+                .isEqualTo("irregular-shoulder — unsaved, sample irregular-shoulder.json");
 
         Path target = dir.resolve("mine.json");
         dialogs.answer(target);

@@ -1,6 +1,7 @@
 package org.evojoint.gui.app;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.catchThrowable;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -115,9 +116,9 @@ class MainWindowTest {
     void aViewIdIsUniqueAndPlain(FxRobot robot) {
         robot.interact(() -> window.addView("Setup", "setup", new Label()));
         robot.interact(() -> {
-            assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> window.addView("Again", "setup", new Label())))
+            assertThat(catchThrowable(() -> window.addView("Again", "setup", new Label())))
                     .hasMessageContaining("already");
-            assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> window.addView("Bad", "Bad Id", new Label())))
+            assertThat(catchThrowable(() -> window.addView("Bad", "Bad Id", new Label())))
                     .hasMessageContaining("lower-case");
         });
     }

@@ -64,8 +64,8 @@ final class DatasetUpdater {
             latest.incrementAndGet(); // an edit back to the shown dataset's keys: a pending generation is stale
             return;
         }
-        submit(debounceMillis, joint, config.dataset(), () -> DatasetGenerator.generate(config.joint(), config.dataset()),
-                config.joint(), label(config));
+        submit(debounceMillis, joint, config.dataset(),
+                () -> DatasetGenerator.generate(config.joint(), config.dataset()), config.joint(), label(config));
     }
 
     /** Generates the dataset of {@code config} at once (a configuration just opened). */

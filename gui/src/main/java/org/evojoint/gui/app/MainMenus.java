@@ -111,24 +111,21 @@ final class MainMenus {
     private Menu view(TabPane tabs) {
         Menu menu = new Menu("View");
         menu.setId("view-menu");
+        ToggleGroup group = new ToggleGroup();
         Runnable fill = () -> {
-            ToggleGroup group = new ToggleGroup();
             menu.getItems().clear();
+            group.getToggles().clear();
             for (int i = 0; i < tabs.getTabs().size(); i++) {
                 Tab tab = tabs.getTabs().get(i);
                 RadioMenuItem item = new RadioMenuItem(tab.getText());
                 item.setId("view-" + tab.getId());
+                item.setUserData(tab);
                 item.setToggleGroup(group);
                 item.setSelected(tab.isSelected());
                 if (i < 9) {
                     item.setAccelerator(Shortcut.tab(i + 1));
                 }
                 item.setOnAction(e -> tabs.getSelectionModel().select(tab));
-                tab.selectedProperty().addListener((o, was, now) -> {
-                    if (now) {
-                        item.setSelected(true);
-                    }
-                });
                 menu.getItems().add(item);
             }
             if (menu.getItems().isEmpty()) {
@@ -139,6 +136,8 @@ final class MainMenus {
         };
         fill.run();
         tabs.getTabs().addListener((ListChangeListener<Tab>) c -> fill.run());
+        tabs.getSelectionModel().selectedItemProperty().addListener((o, was, now) -> group.getToggles().stream()
+                .filter(t -> t.getUserData() == now).findFirst().ifPresent(t -> t.setSelected(true)));
         return menu;
     }
 

@@ -84,7 +84,7 @@ public final class MainViewModel {
         }
     }
 
-    /** The application's model: recent files in {@link RecentFiles#defaultStore()}, runs under the working directory. */
+    /** The application's model: recent files in {@link RecentFiles#defaultStore()}, runs under the working dir. */
     public static MainViewModel forApplication(Workspace workspace, Dialogs dialogs) {
         return new MainViewModel(workspace, dialogs, new RecentFiles(RecentFiles.defaultStore()), Path.of(""),
                 Clock.systemDefaultZone(), 400);

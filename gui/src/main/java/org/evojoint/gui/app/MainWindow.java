@@ -11,6 +11,7 @@ import javafx.scene.Parent;
 import javafx.scene.control.Label;
 import javafx.scene.control.Tab;
 import javafx.scene.control.TabPane;
+import javafx.scene.input.TransferMode;
 import javafx.scene.layout.BorderPane;
 import javafx.stage.Stage;
 
@@ -18,8 +19,9 @@ import org.evojoint.gui.workspace.Workspace;
 
 /**
  * The main window's content: the menu bar, one tab per view, and a status bar with the last message or error.
- * Views are added with {@link #addView}; the View menu follows the tabs. Closing the window (its close button or
- * File, Quit) asks before unsaved changes are lost and before a running evolution is stopped.
+ * Views are added with {@link #addView}; the View menu follows the tabs. A file dropped on the window opens.
+ * Closing the window (its close button or File, Quit) asks before unsaved changes are lost and before a running
+ * evolution is stopped.
  */
 public final class MainWindow {
 
@@ -64,6 +66,7 @@ public final class MainWindow {
         stage.titleProperty().bind(model.titleProperty().concat(" - evojoint"));
         stage.setMinWidth(MIN_WIDTH);
         stage.setMinHeight(MIN_HEIGHT);
+        acceptDroppedFiles();
         stage.setOnCloseRequest(e -> {
             if (!model.mayQuit()) {
                 e.consume();
@@ -74,6 +77,24 @@ public final class MainWindow {
     /** The application's window with the desktop's browser for Help, Documentation. */
     public static MainWindow forApplication(Workspace workspace, Stage stage, Consumer<String> documentOpener) {
         return new MainWindow(workspace, stage, documentOpener);
+    }
+
+    /** A file or run directory dropped on the window opens as File, Open would open it. */
+    private void acceptDroppedFiles() {
+        root.setOnDragOver(e -> {
+            if (e.getDragboard().hasFiles() && e.getDragboard().getFiles().size() == 1) {
+                e.acceptTransferModes(TransferMode.COPY, TransferMode.LINK);
+            }
+            e.consume();
+        });
+        root.setOnDragDropped(e -> {
+            boolean done = e.getDragboard().hasFiles() && e.getDragboard().getFiles().size() == 1;
+            if (done) {
+                model.open(e.getDragboard().getFiles().get(0).toPath());
+            }
+            e.setDropCompleted(done);
+            e.consume();
+        });
     }
 
     private Node statusBar() {

@@ -60,7 +60,8 @@ final class RunActions {
         if (now == RunState.COMPLETED) {
             status.info("the run in " + dir + " completed");
         } else if (now == RunState.STOPPED) {
-            status.info("the run in " + dir + " stopped at its last checkpoint; evojoint resume " + dir + " continues it");
+            status.info("the run in " + dir + " stopped at its last checkpoint; evojoint resume " + dir
+                    + " continues it");
         } else if (now == RunState.PAUSED) {
             status.info("the run in " + dir + " is paused after generation " + run.generationProperty().get());
         }
@@ -71,7 +72,8 @@ final class RunActions {
     }
 
     Path defaultRunDirectory() {
-        return workingDirectory.resolve("runs").resolve(baseName.get() + "-" + LocalDateTime.now(clock).format(RUN_STAMP));
+        String stamp = LocalDateTime.now(clock).format(RUN_STAMP);
+        return workingDirectory.resolve("runs").resolve(baseName.get() + "-" + stamp);
     }
 
     boolean startRun() {
