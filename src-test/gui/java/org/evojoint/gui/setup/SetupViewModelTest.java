@@ -12,13 +12,28 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.evojoint.config.ConfigException;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
+import org.evojoint.config.Connectivity;
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.config.EvolutionConfig;
 import org.evojoint.config.RunConfig;
+import org.evojoint.config.TrainingConfig;
+import org.evojoint.dataset.DatasetSpec;
+import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.network.Activation;
 import org.evojoint.quaternion.Vec3;
+import org.evojoint.training.RpropVariant;
+import org.evojoint.training.StopMeasure;
+import org.evojoint.training.WeightInit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The setup model without a toolkit: defaults, the CLI's messages per key, files, vertex editing, the dirty flag. */
+/**
+ * The setup model without a toolkit: defaults, every key edited, the CLI's messages per key (typed texts too), files,
+ * resets, vertex editing, the dirty flag.
+ */
 class SetupViewModelTest {
 
     @TempDir
@@ -207,6 +222,222 @@ class SetupViewModelTest {
         assertThat(m.load(samplesDir().resolve("regular-cone-20.json"))).isTrue();
         assertThat(m.dirtyProperty().get()).isFalse();
         assertThat(m.errors()).isEmpty();
+    }
+
+    @Test
+    void everyKeyOfEverySectionIsEditedAndSavedAsTheCliReadsIt() {
+        SetupViewModel m = new SetupViewModel();
+        m.nameProperty().set("every key");
+        m.descriptionProperty().set("each one changed from its default");
+        m.limbAxisProperty().set(Vec3.X);
+        m.coneCenterProperty().set(new Vec3(0, 0, 1));
+        m.coneRadiusDegProperty().set(33);
+        m.samplerKindProperty().set(SamplerSpec.Kind.SWING_TWIST);
+        m.twistMinDegProperty().set(-45);
+        m.twistMaxDegProperty().set(90);
+        m.trainProperty().set(11);
+        m.validationProperty().set(12);
+        m.testProperty().set(13);
+        m.hemisphereProperty().set(HemisphereMode.BOTH);
+        m.targetProperty().set(TargetKind.CORRECTED);
+        m.inputModeProperty().set(InputMode.QUATERNION);
+        m.invalidShareProperty().set(0.3);
+        m.datasetSeedProperty().set(-7);
+        EvolutionFields e = m.evolution();
+        e.generationsProperty().set(9);
+        e.populationProperty().set(8);
+        e.maxHiddenProperty().set(6);
+        e.connectivityProperty().set(Connectivity.LAYERED);
+        e.hiddenLayersProperty().set(2);
+        e.evolveLinksProperty().set(false);
+        e.evolveHiddenProperty().set(false);
+        e.evolveEpochsProperty().set(false);
+        e.evolveInitialStepProperty().set(true);
+        e.evolveActivationsProperty().set(true);
+        e.evolveTemplatesProperty().set(true);
+        e.activations().setAll(Activation.TANH, Activation.LOGISTIC);
+        e.hiddenActivationProperty().set(Activation.TANH);
+        e.outputActivationProperty().set(Activation.LOGISTIC);
+        e.regularizationWeightProperty().set(0.2);
+        e.tournamentSizeProperty().set(3);
+        e.winProbabilityProperty().set(0.9);
+        e.crossoverRateProperty().set(0.6);
+        e.mutationRateProperty().set(0.05);
+        e.elitismProperty().set(1);
+        e.lamarckianProperty().set(true);
+        e.initialDensityProperty().set(0.5);
+        e.minEpochsProperty().set(4);
+        e.epochBitsProperty().set(5);
+        e.seedProperty().set(77);
+        TrainingFields t = m.training();
+        t.algorithmProperty().set(RpropVariant.RPROP_MINUS);
+        t.etaPlusProperty().set(1.3);
+        t.etaMinusProperty().set(0.4);
+        t.initialStepProperty().set(0.2);
+        t.minStepProperty().set(1e-5);
+        t.maxStepProperty().set(40);
+        t.maxEpochsProperty().set(300);
+        t.stopErrorProperty().set(0.01);
+        t.stopMeasureProperty().set(StopMeasure.MSE);
+        t.weightInitProperty().set(WeightInit.FAN_IN);
+        t.initRangeProperty().set(0.3);
+        t.hiddenProperty().set(7);
+        assertThat(m.errors()).isEmpty();
+
+        RunConfig expected = new RunConfig("every key", "each one changed from its default", Vec3.X,
+                new ConstraintConfig.Cone(new Vec3(0, 0, 1), 33),
+                DatasetSpec.builder().sampler(new SamplerSpec.SwingTwist(-45, 90)).splits(11, 12, 13)
+                        .hemisphere(HemisphereMode.BOTH).target(TargetKind.CORRECTED).inputMode(InputMode.QUATERNION)
+                        .invalidShare(0.3).seed(-7).build(),
+                EvolutionConfig.builder().generations(9).population(8).maxHidden(6).connectivity(Connectivity.LAYERED)
+                        .hiddenLayers(2).evolveLinks(false).evolveHidden(false).evolveEpochs(false)
+                        .evolveInitialStep(true).evolveActivations(true).evolveTemplates(true)
+                        .activations(Activation.TANH, Activation.LOGISTIC).hiddenActivation(Activation.TANH)
+                        .outputActivation(Activation.LOGISTIC).regularizationWeight(0.2).tournamentSize(3)
+                        .winProbability(0.9).crossoverRate(0.6).mutationRate(0.05).elitism(1).lamarckian(true)
+                        .initialDensity(0.5).minEpochs(4).epochBits(5).seed(77).build(),
+                TrainingConfig.builder().algorithm(RpropVariant.RPROP_MINUS).etaPlus(1.3).etaMinus(0.4)
+                        .initialStep(0.2).minStep(1e-5).maxStep(40).maxEpochs(300).stopError(0.01)
+                        .stopMeasure(StopMeasure.MSE).weightInit(WeightInit.FAN_IN).initRange(0.3).hidden(7).build());
+        assertThat(m.config()).contains(expected);
+        // every field differs from its default, so a key the model forgot would show here
+        assertThat(ConfigWriter.toJsonString(expected)).isNotEqualTo(ConfigWriter.toJsonString(SetupViewModel.DEFAULT));
+
+        Path file = tmp.resolve("every.json");
+        assertThat(m.save(file)).isTrue();
+        assertThat(ConfigReader.read(file)).isEqualTo(expected);
+        SetupViewModel back = new SetupViewModel();
+        assertThat(back.load(file)).isTrue();
+        assertThat(back.config()).contains(expected);
+        assertThat(back.evolution().activations()).containsExactly(Activation.TANH, Activation.LOGISTIC);
+        assertThat(back.twistMaxDegProperty().get()).isEqualTo(90);
+    }
+
+    @Test
+    void theNewKeysGiveTheCliMessages() {
+        record Case(String section, String key, Object value, java.util.function.Consumer<SetupViewModel> edit) {
+        }
+        List<Case> cases = List.of(
+                new Case("evolution", "tournamentSize", 21, m -> m.evolution().tournamentSizeProperty().set(21)),
+                new Case("evolution", "winProbability", 0, m -> m.evolution().winProbabilityProperty().set(0)),
+                new Case("evolution", "crossoverRate", 2, m -> m.evolution().crossoverRateProperty().set(2)),
+                new Case("evolution", "mutationRate", -0.5, m -> m.evolution().mutationRateProperty().set(-0.5)),
+                new Case("evolution", "elitism", 20, m -> m.evolution().elitismProperty().set(20)),
+                new Case("evolution", "epochBits", 0, m -> m.evolution().epochBitsProperty().set(0)),
+                new Case("training", "etaPlus", 1, m -> m.training().etaPlusProperty().set(1)),
+                new Case("training", "etaMinus", 1, m -> m.training().etaMinusProperty().set(1)),
+                new Case("training", "minStep", 0.5, m -> m.training().minStepProperty().set(0.5)),
+                new Case("training", "maxStep", 0.01, m -> m.training().maxStepProperty().set(0.01)),
+                new Case("training", "initRange", -1, m -> m.training().initRangeProperty().set(-1)),
+                new Case("training", "hidden", 1001, m -> m.training().hiddenProperty().set(1001)));
+        for (Case c : cases) {
+            ObjectNode root = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+            ((ObjectNode) root.get(c.section())).putPOJO(c.key(), c.value());
+            String cli = messageOf(root.toString());
+            SetupViewModel m = new SetupViewModel();
+            c.edit().accept(m);
+            assertThat(m.errors().values()).as(c.key()).containsExactly(cli);
+        }
+        // the twist range, the activations and the rule between sections
+        SetupViewModel m = new SetupViewModel();
+        m.samplerKindProperty().set(SamplerSpec.Kind.SWING_TWIST);
+        m.twistMinDegProperty().set(10);
+        m.twistMaxDegProperty().set(5);
+        assertThat(m.errors().values()).containsExactly(messageOf(
+                "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 45}, "
+                        + "\"dataset\": {\"sampler\": \"swing-twist\", \"twistRangeDeg\": [10, 5]}}"));
+        m.samplerKindProperty().set(SamplerSpec.Kind.UNIFORM);
+        assertThat(m.errors()).isEmpty(); // the range applies to swing-twist only
+        m.evolution().activations().clear();
+        assertThat(m.errors()).containsOnlyKeys("evolution.activations");
+        m.evolution().activations().setAll(Activation.TANH);
+        m.evolution().minEpochsProperty().set(600);
+        assertThat(m.errors()).containsOnlyKeys("evolution.minEpochs");
+        m.training().maxEpochsProperty().set(600);
+        assertThat(m.errors()).isEmpty();
+    }
+
+    @Test
+    void aTypedTextThatIsNoNumberGetsTheCliMessageAndKeepsTheConfigurationInvalid() {
+        SetupViewModel m = new SetupViewModel();
+        assertThat(m.commitInt("dataset.train", "abc", m.trainProperty())).isFalse();
+        String cli = messageOf("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 45}, "
+                + "\"dataset\": {\"train\": \"abc\"}}");
+        assertThat(m.errors()).containsEntry("dataset.train", cli);
+        assertThat(cli).isEqualTo("dataset.train: must be an integer, got the string \"abc\"");
+        assertThat(m.trainProperty().get()).isEqualTo(1000);
+        assertThat(m.validProperty().get()).isFalse();
+        // another edit does not clear it: the field still shows the text
+        m.populationProperty().set(30);
+        assertThat(m.errors()).containsOnlyKeys("dataset.train");
+
+        assertThat(m.commitInt("dataset.train", "1e3", m.trainProperty())).isTrue(); // JSON's integral number
+        assertThat(m.errors()).isEmpty();
+        assertThat(m.validProperty().get()).isTrue();
+        assertThat(m.commitInt("dataset.train", "0", m.trainProperty())).isTrue(); // a number, out of range: core's
+        assertThat(m.errors().get("dataset.train")).isEqualTo("dataset.train: must be an integer in [1, 10000000], got 0");
+
+        assertThat(m.commitNumber("training.stopError", "1,5", m.stopErrorProperty())).isFalse();
+        assertThat(m.errors()).containsEntry("training.stopError",
+                "training.stopError: must be a number, got the string \"1,5\"");
+        assertThat(m.commitLong("evolution.seed", "12345678901", m.evolutionSeedProperty())).isTrue();
+        assertThat(m.evolutionSeedProperty().get()).isEqualTo(12345678901L);
+        assertThat(m.commitInt("evolution.population", "12345678901", m.populationProperty())).isFalse();
+        assertThat(m.errors()).containsEntry("evolution.population",
+                "evolution.population: is too large, got 12345678901");
+        assertThat(m.commitOptionalNumber("dataset.invalidShare", " ", m.invalidShareProperty())).isTrue();
+        assertThat(m.invalidShareProperty().get()).isNull();
+        assertThat(m.commitOptionalNumber("dataset.invalidShare", "0.5", m.invalidShareProperty())).isTrue();
+        assertThat(m.invalidShareProperty().get()).isEqualTo(0.5);
+
+        assertThat(m.commitDirection("limb.axis", "1", "y", "0", m.limbAxisProperty())).isFalse();
+        assertThat(m.errors().get("limb.axis")).isEqualTo(messageOf(
+                "{\"limb\": {\"axis\": [1, \"y\", 0]}, \"constraint\": {\"type\": \"cone\", \"radiusDeg\": 45}}"));
+        assertThat(m.commitDirection("limb.axis", "0", "0", "0", m.limbAxisProperty())).isTrue();
+        assertThat(m.errors().get("limb.axis")).isEqualTo("limb.axis: must be a non-zero vector, got [0.0, 0.0, 0.0]");
+    }
+
+    @Test
+    void aLoadOrAResetDropsTheRefusedTexts() throws Exception {
+        SetupViewModel m = new SetupViewModel();
+        m.commitNumber("evolution.crossoverRate", "x", m.evolution().crossoverRateProperty());
+        m.commitNumber("training.etaPlus", "x", m.training().etaPlusProperty());
+        m.training().maxEpochsProperty().set(7);
+        m.evolution().populationProperty().set(3);
+        m.resetEvolution();
+        assertThat(m.errors()).containsOnlyKeys("training.etaPlus");
+        assertThat(m.evolution().populationProperty().get()).isEqualTo(20);
+        assertThat(m.dirtyProperty().get()).isTrue();
+        m.resetTraining();
+        assertThat(m.errors()).isEmpty();
+        assertThat(m.config()).contains(SetupViewModel.DEFAULT);
+        m.trainProperty().set(5);
+        m.resetDataset();
+        assertThat(m.trainProperty().get()).isEqualTo(1000);
+        m.commitInt("dataset.test", "?", m.testProperty());
+        assertThat(m.load(samplesDir().resolve("regular-cone-20.json"))).isTrue();
+        assertThat(m.errors()).isEmpty();
+    }
+
+    @Test
+    void aVertexComponentIsEditedFromItsText() throws Exception {
+        SetupViewModel m = new SetupViewModel();
+        assertThat(m.load(samplesDir().resolve("irregular-shoulder.json"))).isTrue();
+        Vec3 before = m.vertices().get(4);
+        assertThat(m.commitVertexComponent(4, 1, "0.4")).isTrue();
+        assertThat(m.vertices().get(4)).isEqualTo(new Vec3(before.x(), 0.4, before.z()));
+        assertThat(m.errors()).isEmpty();
+        assertThat(m.commitVertexComponent(4, 2, "z")).isFalse();
+        assertThat(m.errors()).containsOnlyKeys("constraint.vertices[4]");
+        assertThat(m.errors().get("constraint.vertices[4]"))
+                .isEqualTo("constraint.vertices[4]: components must be finite numbers, got the string \"z\"");
+        m.moveVertexUp(2); // the list changed: the refused text's index no longer means that vertex
+        assertThat(m.errors()).doesNotContainKey("constraint.vertices[4]");
+        assertThat(m.commitVertexComponent(99, 0, "1")).isFalse();
+        m.insertVertex(0, Vec3.Z);
+        assertThat(m.vertices().get(0)).isEqualTo(Vec3.Z);
+        assertThat(m.setVertex(0, Vec3.X)).isTrue();
+        assertThat(m.vertices().get(0)).isEqualTo(Vec3.X);
     }
 
     private static ConstraintConfig.Polygon polygon(SetupViewModel m) {

@@ -2,7 +2,9 @@ package org.evojoint.gui.setup;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Optional;
 import java.util.function.Supplier;
 
@@ -13,6 +15,7 @@ import javafx.beans.property.LongProperty;
 import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.ReadOnlyBooleanProperty;
 import javafx.beans.property.ReadOnlyBooleanWrapper;
+import javafx.beans.property.ReadOnlyStringProperty;
 import javafx.beans.property.SimpleDoubleProperty;
 import javafx.beans.property.SimpleIntegerProperty;
 import javafx.beans.property.SimpleLongProperty;
@@ -41,14 +44,16 @@ import org.evojoint.quaternion.Vec3;
 import org.evojoint.training.RpropVariant;
 
 /**
- * The setup view's model: the run configuration being edited, one property per key the form edits, validated by
+ * The setup view's model: the run configuration being edited, one property per key of docs/configuration.md
+ * (the {@code evolution} and {@code training} keys in {@link #evolution()} and {@link #training()}), validated by
  * core after every change.
  *
- * <p>Keys the form does not edit are carried unchanged from the loaded configuration: every edit is applied to it
- * through core's builders, so the messages in {@link #errors()} are exactly the CLI's ({@code key: problem}).
- * Each section is built on its own, so a wrong value in one section does not hide a wrong value in another;
- * the rules between sections ({@code evolution.minEpochs <= training.maxEpochs}) are checked once every section
- * builds. Plain JavaFX properties, no toolkit: call it on the UI thread.
+ * <p>Every edit is applied through core's builders, so the messages in {@link #errors()} are exactly the CLI's
+ * ({@code key: problem}). Each section is built on its own, so a wrong value in one section does not hide a wrong
+ * value in another; the rules between sections ({@code evolution.minEpochs <= training.maxEpochs}) are checked
+ * once every section builds. Texts typed in a form go through the {@code commit...} methods, which read them as
+ * the CLI reads the key's value in a file and report a text that is not one under its key, in the same map.
+ * Plain JavaFX properties, no toolkit: call it on the UI thread.
  */
 public final class SetupViewModel {
 
@@ -57,6 +62,7 @@ public final class SetupViewModel {
             DatasetSpec.DEFAULT);
 
     private final StringProperty name = new SimpleStringProperty(this, "name");
+    private final StringProperty description = new SimpleStringProperty(this, "description");
     private final ObjectProperty<Vec3> limbAxis = new SimpleObjectProperty<>(this, "limbAxis");
     private final ObjectProperty<ConstraintConfig.Shape> shape = new SimpleObjectProperty<>(this, "shape");
     private final ObjectProperty<Vec3> coneCenter = new SimpleObjectProperty<>(this, "coneCenter");
@@ -64,7 +70,10 @@ public final class SetupViewModel {
     private final ObjectProperty<Vec3> polygonCenter = new SimpleObjectProperty<>(this, "polygonCenter");
     private final ObservableList<Vec3> vertices = FXCollections.observableArrayList();
 
-    private final ObjectProperty<SamplerSpec> sampler = new SimpleObjectProperty<>(this, "sampler");
+    private final ObjectProperty<SamplerSpec.Kind> samplerKind = new SimpleObjectProperty<>(this, "samplerKind");
+    /** The twist range of {@code swing-twist}, kept while another sampler is chosen. */
+    private final DoubleProperty twistMinDeg = new SimpleDoubleProperty(this, "twistMinDeg");
+    private final DoubleProperty twistMaxDeg = new SimpleDoubleProperty(this, "twistMaxDeg");
     private final IntegerProperty train = new SimpleIntegerProperty(this, "train");
     private final IntegerProperty validation = new SimpleIntegerProperty(this, "validation");
     private final IntegerProperty test = new SimpleIntegerProperty(this, "test");
@@ -75,35 +84,30 @@ public final class SetupViewModel {
     private final ObjectProperty<Double> invalidShare = new SimpleObjectProperty<>(this, "invalidShare");
     private final LongProperty datasetSeed = new SimpleLongProperty(this, "datasetSeed");
 
-    private final IntegerProperty generations = new SimpleIntegerProperty(this, "generations");
-    private final IntegerProperty population = new SimpleIntegerProperty(this, "population");
-    private final IntegerProperty maxHidden = new SimpleIntegerProperty(this, "maxHidden");
-    private final IntegerProperty hiddenLayers = new SimpleIntegerProperty(this, "hiddenLayers");
-    private final DoubleProperty initialDensity = new SimpleDoubleProperty(this, "initialDensity");
-    private final DoubleProperty regularizationWeight = new SimpleDoubleProperty(this, "regularizationWeight");
-    private final LongProperty evolutionSeed = new SimpleLongProperty(this, "evolutionSeed");
-
-    private final IntegerProperty maxEpochs = new SimpleIntegerProperty(this, "maxEpochs");
-    private final DoubleProperty initialStep = new SimpleDoubleProperty(this, "initialStep");
-    private final DoubleProperty stopError = new SimpleDoubleProperty(this, "stopError");
-    private final ObjectProperty<RpropVariant> algorithm = new SimpleObjectProperty<>(this, "algorithm");
+    private final EvolutionFields evolution = new EvolutionFields();
+    private final TrainingFields training = new TrainingFields();
 
     private final ObservableMap<String, String> errors = FXCollections.observableHashMap();
     private final ObservableMap<String, String> errorsView = FXCollections.unmodifiableObservableMap(errors);
     private final ReadOnlyBooleanWrapper valid = new ReadOnlyBooleanWrapper(this, "valid");
     private final ReadOnlyBooleanWrapper dirty = new ReadOnlyBooleanWrapper(this, "dirty");
     private final SimpleStringProperty fileError = new SimpleStringProperty(this, "fileError", "");
+    /** Texts that are not a value of their key (typed in a field, never committed), by key. */
+    private final Map<String, String> parseErrors = new LinkedHashMap<>();
 
-    private RunConfig loaded;     // the keys the form does not edit come from here
+    private RunConfig loaded;     // stands in for a section that does not build, to check the others
     private RunConfig current;    // the edited configuration when valid, else null
     private boolean applying;     // true while load() sets the properties: no validation, no dirty flag
 
     /** A model holding {@link #DEFAULT}. */
     public SetupViewModel() {
-        Observable[] all = {name, limbAxis, shape, coneCenter, coneRadiusDeg, polygonCenter, vertices, sampler, train,
-                validation, test, hemisphere, target, inputMode, invalidShare, datasetSeed, generations, population,
-                maxHidden, hiddenLayers, initialDensity, regularizationWeight, evolutionSeed, maxEpochs, initialStep,
-                stopError, algorithm};
+        List<Observable> all = new ArrayList<>(List.of(name, description, limbAxis, shape, coneCenter,
+                coneRadiusDeg, polygonCenter, vertices, samplerKind, twistMinDeg, twistMaxDeg, train, validation,
+                test, hemisphere, target, inputMode, invalidShare, datasetSeed));
+        all.addAll(evolution.observables());
+        all.addAll(training.observables());
+        // a refused vertex text names an index that an edit of the list may move: drop it before validating
+        vertices.addListener((Observable x) -> parseErrors.keySet().removeIf(k -> k.startsWith("constraint.vertices[")));
         for (Observable o : all) {
             o.addListener(x -> edited());
         }
@@ -161,7 +165,7 @@ public final class SetupViewModel {
         applying = true;
         try {
             loaded = c;
-            name.set(c.name());
+            parseErrors.clear();
             limbAxis.set(c.limbAxis());
             ConstraintConfig cc = c.constraint();
             shape.set(cc.shape());
@@ -171,35 +175,33 @@ public final class SetupViewModel {
             coneRadiusDeg.set(cc instanceof ConstraintConfig.Cone cone ? cone.radiusDeg()
                     : ((ConstraintConfig.Cone) DEFAULT.constraint()).radiusDeg());
             vertices.setAll(cc instanceof ConstraintConfig.Polygon p ? p.vertices() : List.of());
-            DatasetSpec d = c.dataset();
-            sampler.set(d.sampler());
-            train.set(d.train());
-            validation.set(d.validation());
-            test.set(d.test());
-            hemisphere.set(d.hemisphere());
-            target.set(d.target());
-            inputMode.set(d.inputMode());
-            invalidShare.set(d.invalidShare().isPresent() ? d.invalidShare().getAsDouble() : null);
-            datasetSeed.set(d.seed());
-            EvolutionConfig e = c.evolution();
-            generations.set(e.generations());
-            population.set(e.population());
-            maxHidden.set(e.maxHidden());
-            hiddenLayers.set(e.hiddenLayers());
-            initialDensity.set(e.initialDensity());
-            regularizationWeight.set(e.regularizationWeight());
-            evolutionSeed.set(e.seed());
-            TrainingConfig t = c.training();
-            maxEpochs.set(t.maxEpochs());
-            initialStep.set(t.rprop().initialStep());
-            stopError.set(t.stopError());
-            algorithm.set(t.rprop().variant());
+            name.set(c.name());
+            description.set(c.description());
+            showDataset(c.dataset());
+            evolution.show(c.evolution());
+            training.show(c.training());
         } finally {
             applying = false;
         }
         fileError.set("");
         validate();
         dirty.set(false);
+    }
+
+    private void showDataset(DatasetSpec d) {
+        samplerKind.set(d.sampler().kind());
+        SamplerSpec.SwingTwist twist = d.sampler() instanceof SamplerSpec.SwingTwist st ? st
+                : new SamplerSpec.SwingTwist(-180, 180);
+        twistMinDeg.set(twist.minDeg());
+        twistMaxDeg.set(twist.maxDeg());
+        train.set(d.train());
+        validation.set(d.validation());
+        test.set(d.test());
+        hemisphere.set(d.hemisphere());
+        target.set(d.target());
+        inputMode.set(d.inputMode());
+        invalidShare.set(d.invalidShare().isPresent() ? d.invalidShare().getAsDouble() : null);
+        datasetSeed.set(d.seed());
     }
 
     private void edited() {
@@ -212,29 +214,35 @@ public final class SetupViewModel {
     /** Builds each section alone, then the whole configuration if every section builds. */
     private void validate() {
         errors.clear();
+        errors.putAll(parseErrors); // a refused text wins over what core says of the value still committed
         ConstraintConfig cc = section(() -> shape.get() == ConstraintConfig.Shape.POLYGON
                 ? new ConstraintConfig.Polygon(polygonCenter.get(), new ArrayList<>(vertices))
                 : new ConstraintConfig.Cone(coneCenter.get(), coneRadiusDeg.get()));
         DatasetSpec d = section(() -> {
-            DatasetSpec.Builder b = loaded.dataset().toBuilder().sampler(sampler.get()).train(train.get())
+            DatasetSpec.Builder b = DatasetSpec.builder().sampler(sampler()).train(train.get())
                     .validation(validation.get()).test(test.get()).hemisphere(hemisphere.get()).target(target.get())
                     .inputMode(inputMode.get()).seed(datasetSeed.get());
             Double share = invalidShare.get();
             return (share == null ? b.unbalanced() : b.invalidShare(share)).build();
         });
-        EvolutionConfig e = section(() -> loaded.evolution().toBuilder().generations(generations.get())
-                .population(population.get()).maxHidden(maxHidden.get()).hiddenLayers(hiddenLayers.get())
-                .initialDensity(initialDensity.get()).regularizationWeight(regularizationWeight.get())
-                .seed(evolutionSeed.get()).build());
-        TrainingConfig t = section(() -> loaded.training().toBuilder().maxEpochs(maxEpochs.get())
-                .initialStep(initialStep.get()).stopError(stopError.get()).algorithm(algorithm.get()).build());
+        EvolutionConfig e = section(evolution::build);
+        TrainingConfig t = section(training::build);
         // The top level (name, limb axis, the rules between sections) is checked with the loaded section in
         // place of a broken one, so that a wrong limb axis shows even while a section is wrong.
-        RunConfig c = section(() -> loaded.toBuilder().name(name.get()).limbAxis(limbAxis.get())
-                .constraint(cc != null ? cc : loaded.constraint()).dataset(d != null ? d : loaded.dataset())
-                .evolution(e != null ? e : loaded.evolution()).training(t != null ? t : loaded.training()).build());
+        RunConfig c = section(() -> loaded.toBuilder().name(name.get()).description(description.get())
+                .limbAxis(limbAxis.get()).constraint(cc != null ? cc : loaded.constraint())
+                .dataset(d != null ? d : loaded.dataset()).evolution(e != null ? e : loaded.evolution())
+                .training(t != null ? t : loaded.training()).build());
         current = errors.isEmpty() ? c : null;
         valid.set(current != null);
+    }
+
+    private SamplerSpec sampler() {
+        switch (samplerKind.get() == null ? SamplerSpec.Kind.SWING : samplerKind.get()) {
+            case SWING_TWIST: return new SamplerSpec.SwingTwist(twistMinDeg.get(), twistMaxDeg.get());
+            case UNIFORM: return new SamplerSpec.Uniform();
+            default: return new SamplerSpec.Swing();
+        }
     }
 
     /** {@code build}'s value, or null with its problem recorded under its key (the first one wins). */
@@ -250,6 +258,35 @@ public final class SetupViewModel {
     /** Adds {@code v} as the last polygon vertex. */
     public void addVertex(Vec3 v) {
         vertices.add(v);
+    }
+
+    /** Inserts {@code v} as the polygon vertex at {@code i} (clamped to the list), the later ones moving down. */
+    public void insertVertex(int i, Vec3 v) {
+        vertices.add(Math.max(0, Math.min(i, vertices.size())), v);
+    }
+
+    /** Replaces the vertex at {@code i}; false if there is none. */
+    public boolean setVertex(int i, Vec3 v) {
+        if (i < 0 || i >= vertices.size()) {
+            return false;
+        }
+        vertices.set(i, v);
+        return true;
+    }
+
+    /**
+     * Sets component {@code axis} (0 x, 1 y, 2 z) of the vertex at {@code i} from a typed text; false, recording the
+     * CLI's message under {@code constraint.vertices[i]}, if the text is not a number (or there is no such vertex).
+     */
+    public boolean commitVertexComponent(int i, int axis, String text) {
+        if (i < 0 || i >= vertices.size() || axis < 0 || axis > 2) {
+            return false;
+        }
+        double[] c = vertices.get(i).toArray();
+        String[] texts = {TextValues.format(c[0]), TextValues.format(c[1]), TextValues.format(c[2])};
+        texts[axis] = text;
+        String key = "constraint.vertices[" + i + "]";
+        return commit(key, () -> setVertex(i, TextValues.vector(key, texts[0], texts[1], texts[2])));
     }
 
     /** Removes the vertex at {@code i}; false if there is none. */
@@ -278,6 +315,78 @@ public final class SetupViewModel {
         return moveVertexUp(i + 1);
     }
 
+    // Typed texts. Each parses the text as the CLI reads the key's value in a file and sets the property; when the
+    // text is not such a value, it leaves the property as it was and records the CLI's message under the key until
+    // the next commit of that key, a load or a reset, so that the configuration is not valid while a field shows
+    // a text that was not taken.
+
+    /** Commits {@code text} as the integer at {@code key}; false (with the message in {@link #errors()}) if it is none. */
+    public boolean commitInt(String key, String text, IntegerProperty target) {
+        return commit(key, () -> target.set(TextValues.int32(key, text)));
+    }
+
+    /** Commits {@code text} as the 64-bit integer at {@code key}; false if it is none. */
+    public boolean commitLong(String key, String text, LongProperty target) {
+        return commit(key, () -> target.set(TextValues.integer(key, text)));
+    }
+
+    /** Commits {@code text} as the number at {@code key}; false if it is none. */
+    public boolean commitNumber(String key, String text, DoubleProperty target) {
+        return commit(key, () -> target.set(TextValues.number(key, text)));
+    }
+
+    /** Commits {@code text} as the optional number at {@code key}, blank (or {@code null}) for none; false if invalid. */
+    public boolean commitOptionalNumber(String key, String text, ObjectProperty<Double> target) {
+        return commit(key, () -> target.set(TextValues.optionalNumber(key, text)));
+    }
+
+    /** Commits three component texts as the direction at {@code key}; false if one is not a number. */
+    public boolean commitDirection(String key, String x, String y, String z, ObjectProperty<Vec3> target) {
+        return commit(key, () -> target.set(TextValues.vector(key, x, y, z)));
+    }
+
+    private boolean commit(String key, Runnable parseAndSet) {
+        try {
+            parseErrors.remove(key);
+            parseAndSet.run();
+            validate(); // the value may be unchanged, and then no listener ran to drop the old message
+            return true;
+        } catch (InvalidValueException ex) {
+            parseErrors.put(key, ErrorMessages.of(ex));
+            validate();
+            return false;
+        }
+    }
+
+    // Resets: a section back to its defaults (Table I's for evolution and training), one edit.
+
+    /** The {@code dataset} section's defaults ({@link DatasetSpec#DEFAULT}). */
+    public void resetDataset() {
+        reset("dataset.", () -> showDataset(DatasetSpec.DEFAULT));
+    }
+
+    /** The {@code evolution} section's defaults: Table I where the paper gives a value. */
+    public void resetEvolution() {
+        reset("evolution.", () -> evolution.show(EvolutionConfig.DEFAULT));
+    }
+
+    /** The {@code training} section's defaults: Table I where the paper gives a value. */
+    public void resetTraining() {
+        reset("training.", () -> training.show(TrainingConfig.DEFAULT));
+    }
+
+    private void reset(String prefix, Runnable show) {
+        applying = true;
+        try {
+            show.run();
+        } finally {
+            applying = false;
+        }
+        parseErrors.keySet().removeIf(k -> k.startsWith(prefix));
+        dirty.set(true);
+        validate();
+    }
+
     /** Key ({@code dataset.train}) to the CLI's one-line message; empty when the configuration is valid. */
     public ObservableMap<String, String> errors() {
         return errorsView;
@@ -293,11 +402,17 @@ public final class SetupViewModel {
     }
 
     /** The last load or save failure as one line, empty after a success. */
-    public javafx.beans.property.ReadOnlyStringProperty fileErrorProperty() {
+    public ReadOnlyStringProperty fileErrorProperty() {
         return fileError;
     }
 
+    /** Every key of the {@code evolution} section. */
+    public EvolutionFields evolution() { return evolution; }
+    /** Every key of the {@code training} section. */
+    public TrainingFields training() { return training; }
+
     public StringProperty nameProperty() { return name; }
+    public StringProperty descriptionProperty() { return description; }
     public ObjectProperty<Vec3> limbAxisProperty() { return limbAxis; }
     public ObjectProperty<ConstraintConfig.Shape> shapeProperty() { return shape; }
     public ObjectProperty<Vec3> coneCenterProperty() { return coneCenter; }
@@ -305,7 +420,12 @@ public final class SetupViewModel {
     public ObjectProperty<Vec3> polygonCenterProperty() { return polygonCenter; }
     /** The polygon's vertices in order; edit them here or with the vertex methods. */
     public ObservableList<Vec3> vertices() { return vertices; }
-    public ObjectProperty<SamplerSpec> samplerProperty() { return sampler; }
+    /** The sampler; its twist range is {@link #twistMinDegProperty()} and {@link #twistMaxDegProperty()}. */
+    public ObjectProperty<SamplerSpec.Kind> samplerKindProperty() { return samplerKind; }
+    /** {@code dataset.twistRangeDeg}'s minimum; used by {@code swing-twist} only. */
+    public DoubleProperty twistMinDegProperty() { return twistMinDeg; }
+    /** {@code dataset.twistRangeDeg}'s maximum; used by {@code swing-twist} only. */
+    public DoubleProperty twistMaxDegProperty() { return twistMaxDeg; }
     public IntegerProperty trainProperty() { return train; }
     public IntegerProperty validationProperty() { return validation; }
     public IntegerProperty testProperty() { return test; }
@@ -314,15 +434,16 @@ public final class SetupViewModel {
     public ObjectProperty<InputMode> inputModeProperty() { return inputMode; }
     public ObjectProperty<Double> invalidShareProperty() { return invalidShare; }
     public LongProperty datasetSeedProperty() { return datasetSeed; }
-    public IntegerProperty generationsProperty() { return generations; }
-    public IntegerProperty populationProperty() { return population; }
-    public IntegerProperty maxHiddenProperty() { return maxHidden; }
-    public IntegerProperty hiddenLayersProperty() { return hiddenLayers; }
-    public DoubleProperty initialDensityProperty() { return initialDensity; }
-    public DoubleProperty regularizationWeightProperty() { return regularizationWeight; }
-    public LongProperty evolutionSeedProperty() { return evolutionSeed; }
-    public IntegerProperty maxEpochsProperty() { return maxEpochs; }
-    public DoubleProperty initialStepProperty() { return initialStep; }
-    public DoubleProperty stopErrorProperty() { return stopError; }
-    public ObjectProperty<RpropVariant> algorithmProperty() { return algorithm; }
+    // the evolution and training keys the first version of this model had, kept as shortcuts
+    public IntegerProperty generationsProperty() { return evolution.generationsProperty(); }
+    public IntegerProperty populationProperty() { return evolution.populationProperty(); }
+    public IntegerProperty maxHiddenProperty() { return evolution.maxHiddenProperty(); }
+    public IntegerProperty hiddenLayersProperty() { return evolution.hiddenLayersProperty(); }
+    public DoubleProperty initialDensityProperty() { return evolution.initialDensityProperty(); }
+    public DoubleProperty regularizationWeightProperty() { return evolution.regularizationWeightProperty(); }
+    public LongProperty evolutionSeedProperty() { return evolution.seedProperty(); }
+    public IntegerProperty maxEpochsProperty() { return training.maxEpochsProperty(); }
+    public DoubleProperty initialStepProperty() { return training.initialStepProperty(); }
+    public DoubleProperty stopErrorProperty() { return training.stopErrorProperty(); }
+    public ObjectProperty<RpropVariant> algorithmProperty() { return training.algorithmProperty(); }
 }

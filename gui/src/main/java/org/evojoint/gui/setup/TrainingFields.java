@@ -1,0 +1,84 @@
+package org.evojoint.gui.setup;
+
+import java.util.List;
+
+import javafx.beans.Observable;
+import javafx.beans.property.DoubleProperty;
+import javafx.beans.property.IntegerProperty;
+import javafx.beans.property.ObjectProperty;
+import javafx.beans.property.SimpleDoubleProperty;
+import javafx.beans.property.SimpleIntegerProperty;
+import javafx.beans.property.SimpleObjectProperty;
+
+import org.evojoint.config.TrainingConfig;
+import org.evojoint.training.RpropSettings;
+import org.evojoint.training.RpropVariant;
+import org.evojoint.training.StopMeasure;
+import org.evojoint.training.WeightInit;
+
+/**
+ * Every key of the {@code training} section as a property, for {@link SetupViewModel}. {@link #show} sets them
+ * from a section and {@link #build} makes the section from them through core's builder, which checks them with
+ * the CLI's messages.
+ */
+public final class TrainingFields {
+
+    private final ObjectProperty<RpropVariant> algorithm = new SimpleObjectProperty<>(this, "algorithm");
+    private final DoubleProperty etaPlus = new SimpleDoubleProperty(this, "etaPlus");
+    private final DoubleProperty etaMinus = new SimpleDoubleProperty(this, "etaMinus");
+    private final DoubleProperty initialStep = new SimpleDoubleProperty(this, "initialStep");
+    private final DoubleProperty minStep = new SimpleDoubleProperty(this, "minStep");
+    private final DoubleProperty maxStep = new SimpleDoubleProperty(this, "maxStep");
+    private final IntegerProperty maxEpochs = new SimpleIntegerProperty(this, "maxEpochs");
+    private final DoubleProperty stopError = new SimpleDoubleProperty(this, "stopError");
+    private final ObjectProperty<StopMeasure> stopMeasure = new SimpleObjectProperty<>(this, "stopMeasure");
+    private final ObjectProperty<WeightInit> weightInit = new SimpleObjectProperty<>(this, "weightInit");
+    private final DoubleProperty initRange = new SimpleDoubleProperty(this, "initRange");
+    private final IntegerProperty hidden = new SimpleIntegerProperty(this, "hidden");
+
+    TrainingFields() {
+    }
+
+    /** Every property, for a listener on all of them. */
+    List<Observable> observables() {
+        return List.of(algorithm, etaPlus, etaMinus, initialStep, minStep, maxStep, maxEpochs, stopError, stopMeasure,
+                weightInit, initRange, hidden);
+    }
+
+    void show(TrainingConfig t) {
+        RpropSettings r = t.rprop();
+        algorithm.set(r.variant());
+        etaPlus.set(r.etaPlus());
+        etaMinus.set(r.etaMinus());
+        initialStep.set(r.initialStep());
+        minStep.set(r.minStep());
+        maxStep.set(r.maxStep());
+        maxEpochs.set(t.maxEpochs());
+        stopError.set(t.stopError());
+        stopMeasure.set(t.stopMeasure());
+        weightInit.set(t.weightInit());
+        initRange.set(t.initRange());
+        hidden.set(t.hidden());
+    }
+
+    /** The section these properties describe; throws core's exception for the first key out of range. */
+    TrainingConfig build() {
+        return TrainingConfig.builder().algorithm(algorithm.get()).etaPlus(etaPlus.get()).etaMinus(etaMinus.get())
+                .initialStep(initialStep.get()).minStep(minStep.get()).maxStep(maxStep.get())
+                .maxEpochs(maxEpochs.get()).stopError(stopError.get()).stopMeasure(stopMeasure.get())
+                .weightInit(weightInit.get()).initRange(initRange.get()).hidden(hidden.get()).build();
+    }
+
+    public ObjectProperty<RpropVariant> algorithmProperty() { return algorithm; }
+    public DoubleProperty etaPlusProperty() { return etaPlus; }
+    public DoubleProperty etaMinusProperty() { return etaMinus; }
+    public DoubleProperty initialStepProperty() { return initialStep; }
+    public DoubleProperty minStepProperty() { return minStep; }
+    public DoubleProperty maxStepProperty() { return maxStep; }
+    public IntegerProperty maxEpochsProperty() { return maxEpochs; }
+    public DoubleProperty stopErrorProperty() { return stopError; }
+    public ObjectProperty<StopMeasure> stopMeasureProperty() { return stopMeasure; }
+    public ObjectProperty<WeightInit> weightInitProperty() { return weightInit; }
+    public DoubleProperty initRangeProperty() { return initRange; }
+    public IntegerProperty hiddenProperty() { return hidden; }
+}
