@@ -265,6 +265,32 @@ public final class SetupViewModel {
         vertices.add(Math.max(0, Math.min(i, vertices.size())), v);
     }
 
+    /**
+     * Inserts a vertex at {@code i} (clamped to the list) halfway along the edge it splits, from the vertex before
+     * it to the one now at {@code i}, so that a simple polygon stays simple. With fewer than two vertices it starts
+     * a triangle 30 degrees around the polygon's centre.
+     */
+    public void insertMidpointVertex(int i) {
+        int n = vertices.size();
+        int at = Math.max(0, Math.min(i, n));
+        Vec3 v = null;
+        if (n >= 2) {
+            Vec3 a = vertices.get((at - 1 + n) % n), b = vertices.get(at % n);
+            if (a.isFinite() && b.isFinite() && a.norm() > 0 && b.norm() > 0) {
+                Vec3 mid = a.normalize().plus(b.normalize());
+                v = mid.norm() > 1e-9 ? mid.normalize() : a.normalize().anyPerpendicular();
+            }
+        }
+        if (v == null) {
+            Vec3 c = polygonCenter.get();
+            c = c != null && c.isFinite() && c.norm() > 0 ? c.normalize() : Vec3.Y;
+            Vec3 t1 = c.anyPerpendicular(), t2 = c.cross(t1);
+            double phi = 2 * Math.PI * n / 3, r = Math.toRadians(30);
+            v = c.times(Math.cos(r)).plus(t1.times(Math.cos(phi) * Math.sin(r))).plus(t2.times(Math.sin(phi) * Math.sin(r)));
+        }
+        vertices.add(at, v);
+    }
+
     /** Replaces the vertex at {@code i}; false if there is none. */
     public boolean setVertex(int i, Vec3 v) {
         if (i < 0 || i >= vertices.size()) {

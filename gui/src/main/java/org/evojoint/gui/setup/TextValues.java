@@ -52,9 +52,33 @@ public final class TextValues {
         return new Vec3(component(key, x), component(key, y), component(key, z));
     }
 
-    /** A number as a field shows it: integral values without a fraction, others in full precision. */
+    /**
+     * A number as a field shows it, reading back as the same double: integral values without a fraction, others
+     * in the shortest decimal form ({@code 0.000001} rather than {@code 1.0E-6}).
+     */
     public static String format(double d) {
-        return d == Math.rint(d) && Math.abs(d) < 1e15 ? Long.toString((long) d) : Double.toString(d);
+        if (d == Math.rint(d) && Math.abs(d) < 1e15) {
+            return Long.toString((long) d);
+        }
+        if (!Double.isFinite(d)) {
+            return Double.toString(d);
+        }
+        return new java.math.BigDecimal(Double.toString(d)).stripTrailingZeros().toString();
+    }
+
+    /**
+     * A number shortened for a narrow field or cell (six significant digits), for components of unit vectors
+     * whose full digits do not fit; the field commits it only when the user changes it, so nothing is lost.
+     */
+    public static String formatShort(double d) {
+        if (d == Math.rint(d) && Math.abs(d) < 1e15) {
+            return Long.toString((long) d);
+        }
+        if (!Double.isFinite(d)) {
+            return Double.toString(d);
+        }
+        java.math.BigDecimal b = new java.math.BigDecimal(d).round(new java.math.MathContext(6));
+        return b.stripTrailingZeros().toPlainString();
     }
 
     private static double component(String key, String text) {
