@@ -59,5 +59,22 @@ class SetupPaneScreenshotTest {
             assertThat(shots[0].getWidth()).isEqualTo(1280);
             assertThat(Files.size(out.resolve(name + ".png"))).isGreaterThan(10_000);
         }
+        // and with errors: a crossing polygon, a typed text that is no number, a value out of range
+        robot.interact(() -> {
+            SetupViewModel m = workspace.setup();
+            m.load(SetupPaneTest.samples().resolve("irregular-shoulder.json"));
+            m.moveVertexDown(0);
+            m.commitInt("dataset.train", "abc", m.trainProperty());
+            m.populationProperty().set(1);
+            pane.preview().faceCenter();
+        });
+        robot.sleep(100);
+        Image[] shots = new Image[2];
+        robot.interact(() -> {
+            shots[0] = pane.node().snapshot(null, null);
+            shots[1] = ((ScrollPane) pane.node().lookup("#setup-form")).getContent().snapshot(null, null);
+        });
+        Snapshots.writePng(shots[0], out.resolve("errors.png"));
+        Snapshots.writePng(shots[1], out.resolve("errors-form.png"));
     }
 }

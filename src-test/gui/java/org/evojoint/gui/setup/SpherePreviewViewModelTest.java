@@ -49,6 +49,28 @@ class SpherePreviewViewModelTest {
         assertThat(back.front()).isTrue();
     }
 
+    @Property(tries = 200)
+    void theViewFacingADirectionShowsItInTheMiddle(@ForAll @DoubleRange(min = -1, max = 1) double x,
+                                                   @ForAll @DoubleRange(min = -1, max = 1) double y,
+                                                   @ForAll @DoubleRange(min = -1, max = 1) double z) {
+        Vec3 c = new Vec3(x, y, z);
+        if (c.norm() < 1e-3) {
+            return;
+        }
+        assertPoint(SphereProjection.facing(c).project(c), 0, 0, 1);
+    }
+
+    @Test
+    void facingTheCentreTiltsTheViewSoThatTheCentreIsSeenFromTheSide() {
+        SetupViewModel setup = new SetupViewModel();
+        SpherePreviewViewModel m = new SpherePreviewViewModel(setup);
+        m.faceCenter(); // the default cone about +Y: looked at from 35 degrees off its axis
+        SphereProjection.Point p = m.projectionProperty().get().project(Vec3.Y);
+        assertThat(Math.toDegrees(Math.acos(p.depth()))).isCloseTo(SpherePreviewViewModel.FACE_TILT_DEG, within(1e-9));
+        assertThat(p.x()).isCloseTo(0, within(1e-12));
+        assertThat(p.y()).isGreaterThan(0);
+    }
+
     @Test
     void turningKeepsThePitchWithinAQuarterTurn() {
         SphereProjection p = new SphereProjection(170, 80).turned(20, 30);

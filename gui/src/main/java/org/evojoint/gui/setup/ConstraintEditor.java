@@ -1,6 +1,7 @@
 package org.evojoint.gui.setup;
 
 import javafx.beans.binding.BooleanBinding;
+import javafx.geometry.Insets;
 import javafx.scene.control.TitledPane;
 import javafx.scene.layout.GridPane;
 import javafx.scene.layout.VBox;
@@ -34,7 +35,9 @@ final class ConstraintEditor {
         show(polygon.grid(), isCone.not());
         cone.grid().setId("cone-keys");
         polygon.grid().setId("polygon-keys");
-        pane = new TitledPane("Constraint", new VBox(0, shape.grid(), cone.grid(), polygon.grid()));
+        VBox content = new VBox(0, shape.grid(), cone.grid(), polygon.grid());
+        content.setPadding(Insets.EMPTY); // as the other sections' grids: their own padding only
+        pane = new TitledPane("Constraint", content);
         pane.setId("section-constraint");
     }
 

@@ -6,6 +6,7 @@ import javafx.collections.MapChangeListener;
 import javafx.geometry.Insets;
 import javafx.geometry.Orientation;
 import javafx.scene.Node;
+import javafx.scene.control.Button;
 import javafx.scene.control.Label;
 import javafx.scene.control.ScrollPane;
 import javafx.scene.control.SplitPane;
@@ -87,7 +88,14 @@ public final class SetupPane {
                 model.shapeProperty().isEqualTo(ConstraintConfig.Shape.POLYGON))
                 .then("Drag to turn the sphere; click on it to add a vertex after the one selected in the table.")
                 .otherwise("Drag to turn the sphere. Solid: the near side; dashed: the far side."));
-        VBox box = new VBox(6, sphere, message, hint);
+        Button face = new Button("Face the centre");
+        face.setId("preview-face-center");
+        face.setOnAction(e -> preview.faceCenter());
+        Button start = new Button("Reset the view");
+        start.setId("preview-reset-view");
+        start.setOnAction(e -> preview.projectionProperty().set(SpherePreviewViewModel.START));
+        HBox buttons = new HBox(6, face, start);
+        VBox box = new VBox(6, sphere, message, buttons, hint);
         box.setPadding(new Insets(8));
         box.setMinWidth(260);
         return box;

@@ -24,8 +24,11 @@ import org.evojoint.quaternion.Vec3;
  */
 public final class SpherePreviewViewModel {
 
-    /** The first view: a little from the side and above, so that a constraint about +Y is seen in the round. */
-    public static final SphereProjection START = new SphereProjection(-30, 25);
+    /** The first view: a little from the side and from above, so that a constraint about +Y is seen in the round. */
+    public static final SphereProjection START = new SphereProjection(-30, 50);
+
+    /** How far {@link #faceCenter()} tilts the view away from looking straight at the centre, in degrees. */
+    static final double FACE_TILT_DEG = 35;
 
     /** Degrees the view turns per pixel dragged, for a sphere of radius 200 pixels (scaled with the radius). */
     private static final double DEG_PER_PIXEL_AT_200 = 0.5;
@@ -96,6 +99,18 @@ public final class SpherePreviewViewModel {
         Optional<Vec3> v = pointAt(x, y);
         v.ifPresent(p -> setup.insertVertex(index, p));
         return v.isPresent();
+    }
+
+    /**
+     * Turns the view towards the constraint's centre: the centre in the middle, tilted {@link #FACE_TILT_DEG} so
+     * that the limb axis and the boundary are seen at a slant rather than edge-on.
+     */
+    public void faceCenter() {
+        Vec3 c = center.get();
+        if (c != null) {
+            SphereProjection p = SphereProjection.facing(c);
+            projection.set(p.turned(0, p.pitchDeg() > 0 ? -FACE_TILT_DEG : FACE_TILT_DEG));
+        }
     }
 
     /** Turns the view by a drag of {@code (dx, dy)} pixels on a sphere drawn with radius {@code radius} pixels. */

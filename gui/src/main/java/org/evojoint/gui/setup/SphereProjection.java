@@ -52,6 +52,14 @@ public record SphereProjection(double yawDeg, double pitchDeg) {
         return Optional.of(new Vec3(cy * x - sy * z1, y1, sy * x + cy * z1).normalize());
     }
 
+    /** The view that shows direction {@code c} (normalised here) in the middle, facing the viewer. */
+    public static SphereProjection facing(Vec3 c) {
+        Vec3 u = c.normalize();
+        double h = Math.hypot(u.x(), u.z());
+        double yaw = h < 1e-12 ? 0 : Math.toDegrees(Math.atan2(-u.x(), u.z()));
+        return new SphereProjection(yaw, Math.toDegrees(Math.atan2(u.y(), h)));
+    }
+
     /** This view turned further: yaw added, pitch added and kept within [-90, 90] degrees. */
     public SphereProjection turned(double dYawDeg, double dPitchDeg) {
         double yaw = Math.IEEEremainder(yawDeg + dYawDeg, 360);
