@@ -115,6 +115,25 @@ class SetupPaneTest {
     }
 
     @Test
+    void openingAFileShowsItsValuesInPlaceOfRefusedTexts(FxRobot robot) throws Exception {
+        TextField train = robot.lookup("#dataset-train").queryAs(TextField.class);
+        TextField axisX = robot.lookup("#limb-axis-x").queryAs(TextField.class);
+        robot.interact(() -> {
+            train.setText("abc");
+            train.fireEvent(new javafx.event.ActionEvent());
+            axisX.setText("?");
+            axisX.fireEvent(new javafx.event.ActionEvent());
+        });
+        assertThat(model.errors()).containsOnlyKeys("dataset.train", "limb.axis");
+        // the sample has the same train size and limb axis as the default: no property changes, the texts do
+        robot.interact(() -> assertThat(model.load(samples().resolve("regular-cone-20.json"))).isTrue());
+        assertThat(train.getText()).isEqualTo("1000");
+        assertThat(axisX.getText()).isEqualTo("0");
+        assertThat(model.errors()).isEmpty();
+        assertThat(train.getPseudoClassStates()).doesNotContain(FormRows.INVALID);
+    }
+
+    @Test
     void aValueOutOfRangeGetsCoresMessageAndTheResetButtonRestoresTableOne(FxRobot robot) {
         TextField population = robot.lookup("#evolution-population").queryAs(TextField.class);
         robot.interact(population::requestFocus);

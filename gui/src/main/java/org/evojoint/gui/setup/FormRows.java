@@ -187,6 +187,7 @@ final class FormRows {
             box.getChildren().add(f);
         }
         p.addListener((o, a, b) -> show.run());
+        model.replacedProperty().addListener((o, a, b) -> show.run());
         show.run();
         add(key, label, box, xyz);
         return box;
@@ -211,10 +212,12 @@ final class FormRows {
                 commit.test(f.getText());
             }
         });
-        p.addListener((o, a, b) -> {
+        javafx.beans.InvalidationListener show = x -> {
             last[0] = shown.get();
             f.setText(last[0]);
-        });
+        };
+        p.addListener(show);
+        model.replacedProperty().addListener((o, a, b) -> show.invalidated(o));
         return f;
     }
 

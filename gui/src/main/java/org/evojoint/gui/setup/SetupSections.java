@@ -44,6 +44,10 @@ final class SetupSections {
                 m.twistMaxDegProperty()));
         m.twistMinDegProperty().addListener((o, a, b) -> min.setText(TextValues.format(b.doubleValue())));
         m.twistMaxDegProperty().addListener((o, a, b) -> max.setText(TextValues.format(b.doubleValue())));
+        m.replacedProperty().addListener((o, a, b) -> {
+            min.setText(TextValues.format(m.twistMinDegProperty().get()));
+            max.setText(TextValues.format(m.twistMaxDegProperty().get()));
+        });
         HBox twist = new HBox(6, min, new javafx.scene.control.Label("to"), max);
         twist.setAlignment(javafx.geometry.Pos.CENTER_LEFT);
         HBox.setHgrow(min, Priority.ALWAYS);

@@ -15,6 +15,8 @@ import javafx.beans.property.LongProperty;
 import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.ReadOnlyBooleanProperty;
 import javafx.beans.property.ReadOnlyBooleanWrapper;
+import javafx.beans.property.ReadOnlyIntegerProperty;
+import javafx.beans.property.ReadOnlyIntegerWrapper;
 import javafx.beans.property.ReadOnlyStringProperty;
 import javafx.beans.property.SimpleDoubleProperty;
 import javafx.beans.property.SimpleIntegerProperty;
@@ -92,6 +94,7 @@ public final class SetupViewModel {
     private final ReadOnlyBooleanWrapper valid = new ReadOnlyBooleanWrapper(this, "valid");
     private final ReadOnlyBooleanWrapper dirty = new ReadOnlyBooleanWrapper(this, "dirty");
     private final SimpleStringProperty fileError = new SimpleStringProperty(this, "fileError", "");
+    private final ReadOnlyIntegerWrapper replaced = new ReadOnlyIntegerWrapper(this, "replaced");
     /** Texts that are not a value of their key (typed in a field, never committed), by key. */
     private final Map<String, String> parseErrors = new LinkedHashMap<>();
 
@@ -186,6 +189,7 @@ public final class SetupViewModel {
         fileError.set("");
         validate();
         dirty.set(false);
+        replaced.set(replaced.get() + 1);
     }
 
     private void showDataset(DatasetSpec d) {
@@ -411,6 +415,7 @@ public final class SetupViewModel {
         parseErrors.keySet().removeIf(k -> k.startsWith(prefix));
         dirty.set(true);
         validate();
+        replaced.set(replaced.get() + 1);
     }
 
     /** Key ({@code dataset.train}) to the CLI's one-line message; empty when the configuration is valid. */
@@ -430,6 +435,14 @@ public final class SetupViewModel {
     /** The last load or save failure as one line, empty after a success. */
     public ReadOnlyStringProperty fileErrorProperty() {
         return fileError;
+    }
+
+    /**
+     * Counts the times values were replaced wholesale (a load, a new default, a reset), which also drops the refused
+     * texts: a form shows every property again then, even one whose value did not change.
+     */
+    public ReadOnlyIntegerProperty replacedProperty() {
+        return replaced.getReadOnlyProperty();
     }
 
     /** Every key of the {@code evolution} section. */
