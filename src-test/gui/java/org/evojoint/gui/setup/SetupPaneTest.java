@@ -89,6 +89,47 @@ class SetupPaneTest {
     }
 
     @Test
+    void aVertexCellIsEditedInTheTable(FxRobot robot) throws Exception {
+        robot.interact(() -> assertThat(model.load(samples().resolve("irregular-shoulder.json"))).isTrue());
+        @SuppressWarnings("unchecked")
+        TableView<VertexTable.Row> table = robot.lookup("#vertex-table").queryAs(TableView.class);
+        Vec3 before = model.vertices().get(0);
+        javafx.scene.control.TableColumn<VertexTable.Row, ?> y = table.getColumns().get(2);
+        robot.interact(() -> table.edit(0, y));
+        robot.write("-0.2").type(KeyCode.ENTER);
+        assertThat(model.vertices().get(0)).isEqualTo(new Vec3(before.x(), -0.2, before.z()));
+        assertThat(model.dirtyProperty().get()).isTrue();
+
+        robot.interact(() -> table.edit(0, y));
+        robot.write("south").type(KeyCode.ENTER);
+        assertThat(model.vertices().get(0).y()).isEqualTo(-0.2);
+        assertThat(robot.lookup("#constraint-polygon-vertices-error").queryAs(Label.class).getText())
+                .isEqualTo("constraint.vertices[0]: components must be finite numbers, got the string \"south\"");
+        assertThat(model.validProperty().get()).isFalse();
+    }
+
+    @Test
+    void theBoundaryIsDrawnWhereTheProjectionPutsIt(FxRobot robot) {
+        // the default cone, 45 degrees about +Y: a near point of its circle is drawn in the boundary's colour
+        SphereCanvas sphere = robot.lookup("#sphere-preview").queryAs(SphereCanvas.class);
+        Vec3 near = pane.preview().boundaryProperty().get().get(0).stream()
+                .max(java.util.Comparator.comparingDouble(
+                        v -> pane.preview().projectionProperty().get().project(v).depth()))
+                .orElseThrow();
+        double[] px = sphere.toPixel(near);
+        javafx.scene.image.Image[] shot = new javafx.scene.image.Image[1];
+        robot.interact(() -> shot[0] = sphere.snapshot(null, null));
+        javafx.scene.paint.Color c = shot[0].getPixelReader().getColor((int) Math.round(px[0]),
+                (int) Math.round(px[1]));
+        assertThat(c.getRed()).as(c.toString()).isGreaterThan(0.7);
+        assertThat(c.getBlue()).as(c.toString()).isLessThan(0.4);
+        javafx.scene.paint.Color middle = shot[0].getPixelReader().getColor((int) (sphere.getWidth() * 0.5 + 30),
+                (int) (sphere.getHeight() * 0.5 + 60));
+        assertThat(middle.getRed()).as("the sphere's shading, not the boundary").isGreaterThan(0.7);
+        assertThat(middle.getBlue()).isGreaterThan(0.7);
+    }
+
+    @Test
     void aNonNumberTypedInAFieldShowsTheCliMessageBesideIt(FxRobot robot) {
         TextField train = robot.lookup("#dataset-train").queryAs(TextField.class);
         robot.interact(train::requestFocus);
