@@ -22,8 +22,8 @@ import org.testfx.framework.junit5.ApplicationExtension;
 import org.testfx.framework.junit5.Start;
 
 /**
- * The setup view at 1280x800 with each sample, saved as PNG files under target/screenshots/setup (the window,
- * and the whole form, which the window shows in a scroll pane) for a person to look at.
+ * The setup view at 1280x800 with each sample and with errors, saved as PNG files under target/screenshots/setup
+ * for a person to look at (the window, and once the whole form, which the window shows in a scroll pane).
  */
 @ExtendWith(ApplicationExtension.class)
 class SetupPaneScreenshotTest {
@@ -47,15 +47,19 @@ class SetupPaneScreenshotTest {
             robot.interact(() -> assertThat(workspace.setup().load(SetupPaneTest.samples().resolve(sample))).isTrue());
             robot.sleep(100);
             String name = sample.replace(".json", "");
+            boolean wholeForm = sample.equals("irregular-shoulder.json"); // the form is the same for the others
             Image[] shots = new Image[2];
             robot.interact(() -> {
                 Node root = pane.node();
                 shots[0] = root.snapshot(null, null);
-                ScrollPane form = (ScrollPane) root.lookup("#setup-form");
-                shots[1] = form.getContent().snapshot(null, null);
+                if (wholeForm) {
+                    shots[1] = ((ScrollPane) root.lookup("#setup-form")).getContent().snapshot(null, null);
+                }
             });
             Snapshots.writePng(shots[0], out.resolve(name + ".png"));
-            Snapshots.writePng(shots[1], out.resolve(name + "-form.png"));
+            if (wholeForm) {
+                Snapshots.writePng(shots[1], out.resolve(name + "-form.png"));
+            }
             assertThat(shots[0].getWidth()).isEqualTo(1280);
             assertThat(Files.size(out.resolve(name + ".png"))).isGreaterThan(10_000);
         }
@@ -69,12 +73,8 @@ class SetupPaneScreenshotTest {
             pane.preview().faceCenter();
         });
         robot.sleep(100);
-        Image[] shots = new Image[2];
-        robot.interact(() -> {
-            shots[0] = pane.node().snapshot(null, null);
-            shots[1] = ((ScrollPane) pane.node().lookup("#setup-form")).getContent().snapshot(null, null);
-        });
-        Snapshots.writePng(shots[0], out.resolve("errors.png"));
-        Snapshots.writePng(shots[1], out.resolve("errors-form.png"));
+        Image[] shot = new Image[1];
+        robot.interact(() -> shot[0] = pane.node().snapshot(null, null));
+        Snapshots.writePng(shot[0], out.resolve("errors.png"));
     }
 }

@@ -232,9 +232,9 @@ class SetupViewModelTest {
         m.limbAxisProperty().set(Vec3.X);
         m.coneCenterProperty().set(new Vec3(0, 0, 1));
         m.coneRadiusDegProperty().set(33);
-        m.samplerKindProperty().set(SamplerSpec.Kind.SWING_TWIST);
-        m.twistMinDegProperty().set(-45);
-        m.twistMaxDegProperty().set(90);
+        m.dataset().samplerKindProperty().set(SamplerSpec.Kind.SWING_TWIST);
+        m.dataset().twistMinDegProperty().set(-45);
+        m.dataset().twistMaxDegProperty().set(90);
         m.trainProperty().set(11);
         m.validationProperty().set(12);
         m.testProperty().set(13);
@@ -310,7 +310,7 @@ class SetupViewModelTest {
         assertThat(back.load(file)).isTrue();
         assertThat(back.config()).contains(expected);
         assertThat(back.evolution().activations()).containsExactly(Activation.TANH, Activation.LOGISTIC);
-        assertThat(back.twistMaxDegProperty().get()).isEqualTo(90);
+        assertThat(back.dataset().twistMaxDegProperty().get()).isEqualTo(90);
     }
 
     @Test
@@ -340,13 +340,13 @@ class SetupViewModelTest {
         }
         // the twist range, the activations and the rule between sections
         SetupViewModel m = new SetupViewModel();
-        m.samplerKindProperty().set(SamplerSpec.Kind.SWING_TWIST);
-        m.twistMinDegProperty().set(10);
-        m.twistMaxDegProperty().set(5);
+        m.dataset().samplerKindProperty().set(SamplerSpec.Kind.SWING_TWIST);
+        m.dataset().twistMinDegProperty().set(10);
+        m.dataset().twistMaxDegProperty().set(5);
         assertThat(m.errors().values()).containsExactly(messageOf(
                 "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 45}, "
                         + "\"dataset\": {\"sampler\": \"swing-twist\", \"twistRangeDeg\": [10, 5]}}"));
-        m.samplerKindProperty().set(SamplerSpec.Kind.UNIFORM);
+        m.dataset().samplerKindProperty().set(SamplerSpec.Kind.UNIFORM);
         assertThat(m.errors()).isEmpty(); // the range applies to swing-twist only
         m.evolution().activations().clear();
         assertThat(m.errors()).containsOnlyKeys("evolution.activations");

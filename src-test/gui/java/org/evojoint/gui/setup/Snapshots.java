@@ -9,7 +9,7 @@ import java.nio.file.Path;
 import javax.imageio.ImageIO;
 
 import javafx.scene.image.Image;
-import javafx.scene.image.PixelReader;
+import javafx.scene.image.PixelFormat;
 
 /** Test images as PNG files, without javafx.swing: the pixels copied into an AWT image. */
 final class Snapshots {
@@ -20,12 +20,9 @@ final class Snapshots {
     static void writePng(Image image, Path file) {
         int w = (int) image.getWidth(), h = (int) image.getHeight();
         BufferedImage out = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
-        PixelReader r = image.getPixelReader();
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                out.setRGB(x, y, r.getArgb(x, y));
-            }
-        }
+        int[] argb = new int[w * h];
+        image.getPixelReader().getPixels(0, 0, w, h, PixelFormat.getIntArgbInstance(), argb, 0, w);
+        out.setRGB(0, 0, w, h, argb, 0, w);
         try {
             Files.createDirectories(file.toAbsolutePath().getParent());
             ImageIO.write(out, "png", file.toFile());

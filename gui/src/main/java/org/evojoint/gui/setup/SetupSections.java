@@ -33,26 +33,26 @@ final class SetupSections {
 
     static TitledPane dataset(SetupViewModel m) {
         FormRows f = new FormRows(m);
-        f.choice("dataset.sampler", "Sampler", m.samplerKindProperty(), SamplerSpec.Kind.values());
-        TextField min = new TextField(TextValues.format(m.twistMinDegProperty().get()));
-        TextField max = new TextField(TextValues.format(m.twistMaxDegProperty().get()));
+        f.choice("dataset.sampler", "Sampler", m.dataset().samplerKindProperty(), SamplerSpec.Kind.values());
+        TextField min = new TextField(TextValues.format(m.dataset().twistMinDegProperty().get()));
+        TextField max = new TextField(TextValues.format(m.dataset().twistMaxDegProperty().get()));
         min.setId("dataset-twistRangeDeg-min");
         max.setId("dataset-twistRangeDeg-max");
         FormRows.commitOnLeave(min, () -> m.commitNumber("dataset.twistRangeDeg", min.getText(),
-                m.twistMinDegProperty()));
+                m.dataset().twistMinDegProperty()));
         FormRows.commitOnLeave(max, () -> m.commitNumber("dataset.twistRangeDeg", max.getText(),
-                m.twistMaxDegProperty()));
-        m.twistMinDegProperty().addListener((o, a, b) -> min.setText(TextValues.format(b.doubleValue())));
-        m.twistMaxDegProperty().addListener((o, a, b) -> max.setText(TextValues.format(b.doubleValue())));
+                m.dataset().twistMaxDegProperty()));
+        m.dataset().twistMinDegProperty().addListener((o, a, b) -> min.setText(TextValues.format(b.doubleValue())));
+        m.dataset().twistMaxDegProperty().addListener((o, a, b) -> max.setText(TextValues.format(b.doubleValue())));
         m.replacedProperty().addListener((o, a, b) -> {
-            min.setText(TextValues.format(m.twistMinDegProperty().get()));
-            max.setText(TextValues.format(m.twistMaxDegProperty().get()));
+            min.setText(TextValues.format(m.dataset().twistMinDegProperty().get()));
+            max.setText(TextValues.format(m.dataset().twistMaxDegProperty().get()));
         });
         HBox twist = new HBox(6, min, new javafx.scene.control.Label("to"), max);
         twist.setAlignment(javafx.geometry.Pos.CENTER_LEFT);
         HBox.setHgrow(min, Priority.ALWAYS);
         HBox.setHgrow(max, Priority.ALWAYS);
-        twist.disableProperty().bind(m.samplerKindProperty().isNotEqualTo(SamplerSpec.Kind.SWING_TWIST));
+        twist.disableProperty().bind(m.dataset().samplerKindProperty().isNotEqualTo(SamplerSpec.Kind.SWING_TWIST));
         f.custom("dataset.twistRangeDeg", "Twist range (deg)", twist, min, max);
         f.integer("dataset.train", "Training patterns", m.trainProperty());
         f.integer("dataset.validation", "Validation patterns", m.validationProperty());

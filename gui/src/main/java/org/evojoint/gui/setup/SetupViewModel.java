@@ -19,8 +19,6 @@ import javafx.beans.property.ReadOnlyIntegerProperty;
 import javafx.beans.property.ReadOnlyIntegerWrapper;
 import javafx.beans.property.ReadOnlyStringProperty;
 import javafx.beans.property.SimpleDoubleProperty;
-import javafx.beans.property.SimpleIntegerProperty;
-import javafx.beans.property.SimpleLongProperty;
 import javafx.beans.property.SimpleObjectProperty;
 import javafx.beans.property.SimpleStringProperty;
 import javafx.beans.property.StringProperty;
@@ -37,7 +35,6 @@ import org.evojoint.config.TrainingConfig;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
-import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.io.AtomicFiles;
@@ -47,8 +44,8 @@ import org.evojoint.training.RpropVariant;
 
 /**
  * The setup view's model: the run configuration being edited, one property per key of docs/configuration.md
- * (the {@code evolution} and {@code training} keys in {@link #evolution()} and {@link #training()}), validated by
- * core after every change.
+ * (the sections' keys in {@link #dataset()}, {@link #evolution()} and {@link #training()}), validated by core
+ * after every change.
  *
  * <p>Every edit is applied through core's builders, so the messages in {@link #errors()} are exactly the CLI's
  * ({@code key: problem}). Each section is built on its own, so a wrong value in one section does not hide a wrong
@@ -72,20 +69,7 @@ public final class SetupViewModel {
     private final ObjectProperty<Vec3> polygonCenter = new SimpleObjectProperty<>(this, "polygonCenter");
     private final ObservableList<Vec3> vertices = FXCollections.observableArrayList();
 
-    private final ObjectProperty<SamplerSpec.Kind> samplerKind = new SimpleObjectProperty<>(this, "samplerKind");
-    /** The twist range of {@code swing-twist}, kept while another sampler is chosen. */
-    private final DoubleProperty twistMinDeg = new SimpleDoubleProperty(this, "twistMinDeg");
-    private final DoubleProperty twistMaxDeg = new SimpleDoubleProperty(this, "twistMaxDeg");
-    private final IntegerProperty train = new SimpleIntegerProperty(this, "train");
-    private final IntegerProperty validation = new SimpleIntegerProperty(this, "validation");
-    private final IntegerProperty test = new SimpleIntegerProperty(this, "test");
-    private final ObjectProperty<HemisphereMode> hemisphere = new SimpleObjectProperty<>(this, "hemisphere");
-    private final ObjectProperty<TargetKind> target = new SimpleObjectProperty<>(this, "target");
-    private final ObjectProperty<InputMode> inputMode = new SimpleObjectProperty<>(this, "inputMode");
-    /** Null: no balancing (the share is whatever the sampler gives). */
-    private final ObjectProperty<Double> invalidShare = new SimpleObjectProperty<>(this, "invalidShare");
-    private final LongProperty datasetSeed = new SimpleLongProperty(this, "datasetSeed");
-
+    private final DatasetFields dataset = new DatasetFields();
     private final EvolutionFields evolution = new EvolutionFields();
     private final TrainingFields training = new TrainingFields();
 
@@ -100,13 +84,13 @@ public final class SetupViewModel {
 
     private RunConfig loaded;     // stands in for a section that does not build, to check the others
     private RunConfig current;    // the edited configuration when valid, else null
-    private boolean applying;     // true while load() sets the properties: no validation, no dirty flag
+    private boolean applying;     // true while a load or a reset sets properties: one validation after
 
     /** A model holding {@link #DEFAULT}. */
     public SetupViewModel() {
         List<Observable> all = new ArrayList<>(List.of(name, description, limbAxis, shape, coneCenter,
-                coneRadiusDeg, polygonCenter, vertices, samplerKind, twistMinDeg, twistMaxDeg, train, validation,
-                test, hemisphere, target, inputMode, invalidShare, datasetSeed));
+                coneRadiusDeg, polygonCenter, vertices));
+        all.addAll(dataset.observables());
         all.addAll(evolution.observables());
         all.addAll(training.observables());
         // a refused vertex text names an index that an edit of the list may move: drop it before validating
@@ -180,7 +164,7 @@ public final class SetupViewModel {
             vertices.setAll(cc instanceof ConstraintConfig.Polygon p ? p.vertices() : List.of());
             name.set(c.name());
             description.set(c.description());
-            showDataset(c.dataset());
+            dataset.show(c.dataset());
             evolution.show(c.evolution());
             training.show(c.training());
         } finally {
@@ -190,22 +174,6 @@ public final class SetupViewModel {
         validate();
         dirty.set(false);
         replaced.set(replaced.get() + 1);
-    }
-
-    private void showDataset(DatasetSpec d) {
-        samplerKind.set(d.sampler().kind());
-        SamplerSpec.SwingTwist twist = d.sampler() instanceof SamplerSpec.SwingTwist st ? st
-                : new SamplerSpec.SwingTwist(-180, 180);
-        twistMinDeg.set(twist.minDeg());
-        twistMaxDeg.set(twist.maxDeg());
-        train.set(d.train());
-        validation.set(d.validation());
-        test.set(d.test());
-        hemisphere.set(d.hemisphere());
-        target.set(d.target());
-        inputMode.set(d.inputMode());
-        invalidShare.set(d.invalidShare().isPresent() ? d.invalidShare().getAsDouble() : null);
-        datasetSeed.set(d.seed());
     }
 
     private void edited() {
@@ -222,13 +190,7 @@ public final class SetupViewModel {
         ConstraintConfig cc = section(() -> shape.get() == ConstraintConfig.Shape.POLYGON
                 ? new ConstraintConfig.Polygon(polygonCenter.get(), new ArrayList<>(vertices))
                 : new ConstraintConfig.Cone(coneCenter.get(), coneRadiusDeg.get()));
-        DatasetSpec d = section(() -> {
-            DatasetSpec.Builder b = DatasetSpec.builder().sampler(sampler()).train(train.get())
-                    .validation(validation.get()).test(test.get()).hemisphere(hemisphere.get()).target(target.get())
-                    .inputMode(inputMode.get()).seed(datasetSeed.get());
-            Double share = invalidShare.get();
-            return (share == null ? b.unbalanced() : b.invalidShare(share)).build();
-        });
+        DatasetSpec d = section(dataset::build);
         EvolutionConfig e = section(evolution::build);
         TrainingConfig t = section(training::build);
         // The top level (name, limb axis, the rules between sections) is checked with the loaded section in
@@ -239,14 +201,6 @@ public final class SetupViewModel {
                 .training(t != null ? t : loaded.training()).build());
         current = errors.isEmpty() ? c : null;
         valid.set(current != null);
-    }
-
-    private SamplerSpec sampler() {
-        switch (samplerKind.get() == null ? SamplerSpec.Kind.SWING : samplerKind.get()) {
-            case SWING_TWIST: return new SamplerSpec.SwingTwist(twistMinDeg.get(), twistMaxDeg.get());
-            case UNIFORM: return new SamplerSpec.Uniform();
-            default: return new SamplerSpec.Swing();
-        }
     }
 
     /** {@code build}'s value, or null with its problem recorded under its key (the first one wins). */
@@ -392,7 +346,7 @@ public final class SetupViewModel {
 
     /** The {@code dataset} section's defaults ({@link DatasetSpec#DEFAULT}). */
     public void resetDataset() {
-        reset("dataset.", () -> showDataset(DatasetSpec.DEFAULT));
+        reset("dataset.", () -> dataset.show(DatasetSpec.DEFAULT));
     }
 
     /** The {@code evolution} section's defaults: Table I where the paper gives a value. */
@@ -445,6 +399,8 @@ public final class SetupViewModel {
         return replaced.getReadOnlyProperty();
     }
 
+    /** Every key of the {@code dataset} section. */
+    public DatasetFields dataset() { return dataset; }
     /** Every key of the {@code evolution} section. */
     public EvolutionFields evolution() { return evolution; }
     /** Every key of the {@code training} section. */
@@ -459,21 +415,15 @@ public final class SetupViewModel {
     public ObjectProperty<Vec3> polygonCenterProperty() { return polygonCenter; }
     /** The polygon's vertices in order; edit them here or with the vertex methods. */
     public ObservableList<Vec3> vertices() { return vertices; }
-    /** The sampler; its twist range is {@link #twistMinDegProperty()} and {@link #twistMaxDegProperty()}. */
-    public ObjectProperty<SamplerSpec.Kind> samplerKindProperty() { return samplerKind; }
-    /** {@code dataset.twistRangeDeg}'s minimum; used by {@code swing-twist} only. */
-    public DoubleProperty twistMinDegProperty() { return twistMinDeg; }
-    /** {@code dataset.twistRangeDeg}'s maximum; used by {@code swing-twist} only. */
-    public DoubleProperty twistMaxDegProperty() { return twistMaxDeg; }
-    public IntegerProperty trainProperty() { return train; }
-    public IntegerProperty validationProperty() { return validation; }
-    public IntegerProperty testProperty() { return test; }
-    public ObjectProperty<HemisphereMode> hemisphereProperty() { return hemisphere; }
-    public ObjectProperty<TargetKind> targetProperty() { return target; }
-    public ObjectProperty<InputMode> inputModeProperty() { return inputMode; }
-    public ObjectProperty<Double> invalidShareProperty() { return invalidShare; }
-    public LongProperty datasetSeedProperty() { return datasetSeed; }
-    // the evolution and training keys the first version of this model had, kept as shortcuts
+    // the dataset, evolution and training keys the first version of this model had, kept as shortcuts
+    public IntegerProperty trainProperty() { return dataset.trainProperty(); }
+    public IntegerProperty validationProperty() { return dataset.validationProperty(); }
+    public IntegerProperty testProperty() { return dataset.testProperty(); }
+    public ObjectProperty<HemisphereMode> hemisphereProperty() { return dataset.hemisphereProperty(); }
+    public ObjectProperty<TargetKind> targetProperty() { return dataset.targetProperty(); }
+    public ObjectProperty<InputMode> inputModeProperty() { return dataset.inputModeProperty(); }
+    public ObjectProperty<Double> invalidShareProperty() { return dataset.invalidShareProperty(); }
+    public LongProperty datasetSeedProperty() { return dataset.seedProperty(); }
     public IntegerProperty generationsProperty() { return evolution.generationsProperty(); }
     public IntegerProperty populationProperty() { return evolution.populationProperty(); }
     public IntegerProperty maxHiddenProperty() { return evolution.maxHiddenProperty(); }

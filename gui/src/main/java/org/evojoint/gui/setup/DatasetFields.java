@@ -1,0 +1,99 @@
+package org.evojoint.gui.setup;
+
+import java.util.List;
+
+import javafx.beans.Observable;
+import javafx.beans.property.DoubleProperty;
+import javafx.beans.property.IntegerProperty;
+import javafx.beans.property.LongProperty;
+import javafx.beans.property.ObjectProperty;
+import javafx.beans.property.SimpleDoubleProperty;
+import javafx.beans.property.SimpleIntegerProperty;
+import javafx.beans.property.SimpleLongProperty;
+import javafx.beans.property.SimpleObjectProperty;
+
+import org.evojoint.dataset.DatasetSpec;
+import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetKind;
+
+/**
+ * Every key of the {@code dataset} section as a property, for {@link SetupViewModel}. The sampler is its kind
+ * and the twist range of {@code swing-twist}, which is kept while another sampler is chosen. {@link #show} sets
+ * them from a section and {@link #build} makes the section from them through core's builder, which checks them
+ * with the CLI's messages.
+ */
+public final class DatasetFields {
+
+    private final ObjectProperty<SamplerSpec.Kind> samplerKind = new SimpleObjectProperty<>(this, "samplerKind");
+    private final DoubleProperty twistMinDeg = new SimpleDoubleProperty(this, "twistMinDeg");
+    private final DoubleProperty twistMaxDeg = new SimpleDoubleProperty(this, "twistMaxDeg");
+    private final IntegerProperty train = new SimpleIntegerProperty(this, "train");
+    private final IntegerProperty validation = new SimpleIntegerProperty(this, "validation");
+    private final IntegerProperty test = new SimpleIntegerProperty(this, "test");
+    private final ObjectProperty<HemisphereMode> hemisphere = new SimpleObjectProperty<>(this, "hemisphere");
+    private final ObjectProperty<TargetKind> target = new SimpleObjectProperty<>(this, "target");
+    private final ObjectProperty<InputMode> inputMode = new SimpleObjectProperty<>(this, "inputMode");
+    /** Null: no balancing (the share is whatever the sampler gives). */
+    private final ObjectProperty<Double> invalidShare = new SimpleObjectProperty<>(this, "invalidShare");
+    private final LongProperty seed = new SimpleLongProperty(this, "seed");
+
+    DatasetFields() {
+    }
+
+    /** Every property, for a listener on all of them. */
+    List<Observable> observables() {
+        return List.of(samplerKind, twistMinDeg, twistMaxDeg, train, validation, test, hemisphere, target, inputMode,
+                invalidShare, seed);
+    }
+
+    void show(DatasetSpec d) {
+        samplerKind.set(d.sampler().kind());
+        SamplerSpec.SwingTwist twist = d.sampler() instanceof SamplerSpec.SwingTwist st ? st
+                : new SamplerSpec.SwingTwist(-180, 180);
+        twistMinDeg.set(twist.minDeg());
+        twistMaxDeg.set(twist.maxDeg());
+        train.set(d.train());
+        validation.set(d.validation());
+        test.set(d.test());
+        hemisphere.set(d.hemisphere());
+        target.set(d.target());
+        inputMode.set(d.inputMode());
+        invalidShare.set(d.invalidShare().isPresent() ? d.invalidShare().getAsDouble() : null);
+        seed.set(d.seed());
+    }
+
+    /** The section these properties describe; throws core's exception for the first key out of range. */
+    DatasetSpec build() {
+        DatasetSpec.Builder b = DatasetSpec.builder().sampler(sampler()).train(train.get())
+                .validation(validation.get()).test(test.get()).hemisphere(hemisphere.get()).target(target.get())
+                .inputMode(inputMode.get()).seed(seed.get());
+        Double share = invalidShare.get();
+        return (share == null ? b.unbalanced() : b.invalidShare(share)).build();
+    }
+
+    private SamplerSpec sampler() {
+        switch (samplerKind.get() == null ? SamplerSpec.Kind.SWING : samplerKind.get()) {
+            case SWING_TWIST: return new SamplerSpec.SwingTwist(twistMinDeg.get(), twistMaxDeg.get());
+            case UNIFORM: return new SamplerSpec.Uniform();
+            default: return new SamplerSpec.Swing();
+        }
+    }
+
+    /** The sampler; its twist range is {@link #twistMinDegProperty()} and {@link #twistMaxDegProperty()}. */
+    public ObjectProperty<SamplerSpec.Kind> samplerKindProperty() { return samplerKind; }
+    /** {@code dataset.twistRangeDeg}'s minimum; used by {@code swing-twist} only. */
+    public DoubleProperty twistMinDegProperty() { return twistMinDeg; }
+    /** {@code dataset.twistRangeDeg}'s maximum; used by {@code swing-twist} only. */
+    public DoubleProperty twistMaxDegProperty() { return twistMaxDeg; }
+    public IntegerProperty trainProperty() { return train; }
+    public IntegerProperty validationProperty() { return validation; }
+    public IntegerProperty testProperty() { return test; }
+    public ObjectProperty<HemisphereMode> hemisphereProperty() { return hemisphere; }
+    public ObjectProperty<TargetKind> targetProperty() { return target; }
+    public ObjectProperty<InputMode> inputModeProperty() { return inputMode; }
+    /** The exact invalid share of every split; null for none (no balancing). */
+    public ObjectProperty<Double> invalidShareProperty() { return invalidShare; }
+    public LongProperty seedProperty() { return seed; }
+}
