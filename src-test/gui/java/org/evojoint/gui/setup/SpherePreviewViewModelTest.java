@@ -130,6 +130,27 @@ class SpherePreviewViewModelTest {
     }
 
     @Test
+    void theValidRegionIsTheSamplesCoreContains() throws Exception {
+        SetupViewModel setup = new SetupViewModel(); // a 45-degree cone about +Y
+        SpherePreviewViewModel m = new SpherePreviewViewModel(setup);
+        List<Vec3> valid = m.validPointsProperty().get();
+        // the cone's cap is (1 - cos 45 deg) / 2 of the sphere: so is the share of evenly spread samples in it
+        double share = valid.size() / (double) SpherePreviewViewModel.SAMPLES.size();
+        assertThat(share).isCloseTo((1 - Math.cos(Math.toRadians(45))) / 2, within(0.005));
+        assertThat(valid).allSatisfy(v -> assertThat(Math.toDegrees(v.angleTo(Vec3.Y))).isLessThanOrEqualTo(45 + 1e-6));
+
+        assertThat(setup.load(samples().resolve("irregular-shoulder.json"))).isTrue();
+        var shoulder = setup.config().orElseThrow().constraint().build();
+        assertThat(m.validPointsProperty().get()).isNotEmpty()
+                .allSatisfy(v -> assertThat(shoulder.contains(v.x(), v.y(), v.z())).isTrue())
+                .hasSize((int) SpherePreviewViewModel.SAMPLES.stream()
+                        .filter(v -> shoulder.contains(v.x(), v.y(), v.z())).count());
+        setup.moveVertexDown(0); // degenerate: no region, the boundary still drawn
+        assertThat(m.validPointsProperty().get()).isEmpty();
+        assertThat(m.boundaryProperty().get()).isNotEmpty();
+    }
+
+    @Test
     void aClickAddsTheDirectionUnderItAsAVertex() {
         SetupViewModel setup = new SetupViewModel();
         SpherePreviewViewModel m = new SpherePreviewViewModel(setup);

@@ -17,8 +17,8 @@ import javafx.scene.text.Font;
 import org.evojoint.quaternion.Vec3;
 
 /**
- * The sphere preview: an orthographic drawing of the unit sphere with the constraint's boundary, the polygon's
- * numbered vertices, the centre (a cross) and the limb axis, the near hemisphere drawn solid and the far one
+ * The sphere preview: an orthographic drawing of the unit sphere with the constraint's boundary, green dots over
+ * its valid region, the polygon's numbered vertices, the centre (a cross) and the limb axis, the near hemisphere drawn solid and the far one
  * dashed and faint. Dragging turns the sphere; a click on it adds a polygon vertex there, after the vertex
  * selected in the table. All geometry comes from {@link SpherePreviewViewModel}.
  */
@@ -29,6 +29,7 @@ final class SphereCanvas extends Region {
     private static final Color LIMB = Color.web("#1565c0");
     private static final Color CENTER = Color.web("#2e7d32");
     private static final Color GRID = Color.web("#90a4ae");
+    private static final Color VALID = Color.web("#43a047", 0.55);
     /** A press that moves less than this many pixels before its release is a click, not a drag. */
     private static final double CLICK_SLOP = 4;
 
@@ -44,7 +45,8 @@ final class SphereCanvas extends Region {
         setMinSize(200, 200);
         setPrefSize(520, 520);
         for (Observable o : List.<Observable>of(model.projectionProperty(), model.boundaryProperty(),
-                model.verticesProperty(), model.centerProperty(), model.limbAxisProperty())) {
+                model.verticesProperty(), model.centerProperty(), model.limbAxisProperty(),
+                model.validPointsProperty())) {
             o.addListener(x -> draw());
         }
         setOnMousePressed(e -> {
@@ -113,6 +115,14 @@ final class SphereCanvas extends Region {
         g.setLineWidth(1);
         g.strokeOval(cx - r, cy - r, 2 * r, 2 * r);
         drawGrid(g);
+        g.setFill(VALID);
+        for (Vec3 v : model.validPointsProperty().get()) {
+            double[] p = toPixel(v);
+            if (p[2] >= 0) {
+                double d = 1.5 + 1.5 * p[2]; // smaller towards the rim, where the sphere is seen at a slant
+                g.fillOval(p[0] - d / 2, p[1] - d / 2, d, d);
+            }
+        }
         for (List<Vec3> curve : model.boundaryProperty().get()) {
             polyline(g, curve, BOUNDARY, 2.5);
         }

@@ -13,11 +13,13 @@ import javafx.beans.property.ReadOnlyStringWrapper;
 import javafx.beans.property.SimpleObjectProperty;
 
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.constraint.Constraint;
+import org.evojoint.io.InvalidValueException;
 import org.evojoint.quaternion.Vec3;
 
 /**
- * The sphere preview's model: the edited constraint's boundary as curves of directions, the centre, the limb
- * axis and the polygon's vertices, the view's rotation, and the screen-to-sphere mapping that turns a click into
+ * The sphere preview's model: the edited constraint's boundary as curves of directions, the valid region as
+ * evenly spread directions that core's constraint contains, the centre, the limb axis and the polygon's vertices, the view's rotation, and the screen-to-sphere mapping that turns a click into
  * a polygon vertex. It follows a {@link SetupViewModel}; the boundary is drawn even while the constraint is
  * degenerate (with core's message in {@link #messageProperty()}), so that the user sees what is wrong.
  * No toolkit: call it on the UI thread.
@@ -30,6 +32,9 @@ public final class SpherePreviewViewModel {
     /** How far {@link #faceCenter()} tilts the view away from looking straight at the centre, in degrees. */
     static final double FACE_TILT_DEG = 35;
 
+    /** Directions spread evenly over the sphere, whose valid ones show the valid region. */
+    static final List<Vec3> SAMPLES = fibonacciSphere(2400);
+
     /** Degrees the view turns per pixel dragged, for a sphere of radius 200 pixels (scaled with the radius). */
     private static final double DEG_PER_PIXEL_AT_200 = 0.5;
 
@@ -41,6 +46,8 @@ public final class SpherePreviewViewModel {
             List.of());
     private final ReadOnlyObjectWrapper<Vec3> center = new ReadOnlyObjectWrapper<>(this, "center");
     private final ReadOnlyObjectWrapper<Vec3> limbAxis = new ReadOnlyObjectWrapper<>(this, "limbAxis");
+    private final ReadOnlyObjectWrapper<List<Vec3>> validPoints = new ReadOnlyObjectWrapper<>(this, "validPoints",
+            List.of());
     private final ReadOnlyStringWrapper message = new ReadOnlyStringWrapper(this, "message", "");
 
     public SpherePreviewViewModel(SetupViewModel setup) {
@@ -69,6 +76,33 @@ public final class SpherePreviewViewModel {
             double r = setup.coneRadiusDegProperty().get();
             boundary.set(c != null && r > 0 && r < 180 ? List.of(BoundaryCurves.circle(c, r)) : List.of());
         }
+        validPoints.set(validSamples(polygon));
+    }
+
+    /** The samples core's constraint contains, or none while the constraint section does not build. */
+    private List<Vec3> validSamples(boolean polygon) {
+        Constraint built;
+        try {
+            built = (polygon ? new ConstraintConfig.Polygon(setup.polygonCenterProperty().get(),
+                    List.copyOf(setup.vertices()))
+                    : new ConstraintConfig.Cone(setup.coneCenterProperty().get(), setup.coneRadiusDegProperty().get()))
+                    .build();
+        } catch (InvalidValueException e) {
+            return List.of(); // the form shows why; the boundary is still drawn
+        }
+        return SAMPLES.stream().filter(v -> built.contains(v.x(), v.y(), v.z())).toList();
+    }
+
+    /** {@code n} directions in a Fibonacci spiral: about equal areas each, with no clustering at the poles. */
+    private static List<Vec3> fibonacciSphere(int n) {
+        double golden = Math.PI * (3 - Math.sqrt(5));
+        List<Vec3> out = new java.util.ArrayList<>(n);
+        for (int i = 0; i < n; i++) {
+            double y = 1 - 2 * (i + 0.5) / n;
+            double r = Math.sqrt(1 - y * y);
+            out.add(new Vec3(r * Math.cos(golden * i), y, r * Math.sin(golden * i)));
+        }
+        return List.copyOf(out);
     }
 
     private void refreshMessage() {
@@ -129,6 +163,8 @@ public final class SpherePreviewViewModel {
     public ReadOnlyObjectProperty<Vec3> centerProperty() { return center.getReadOnlyProperty(); }
     /** The limb's rest direction, unit; null while it is no direction. */
     public ReadOnlyObjectProperty<Vec3> limbAxisProperty() { return limbAxis.getReadOnlyProperty(); }
+    /** Directions spread evenly over the sphere that the constraint contains (none while it is not valid). */
+    public ReadOnlyObjectProperty<List<Vec3>> validPointsProperty() { return validPoints.getReadOnlyProperty(); }
     /** Core's messages about the constraint (a degenerate polygon's, ...), empty when it is valid. */
     public ReadOnlyStringProperty messageProperty() { return message.getReadOnlyProperty(); }
 }
