@@ -175,6 +175,18 @@ class SetupPaneTest {
     }
 
     @Test
+    void aTextBeingTypedIsCommittedBeforeTheWindowSavesOrStarts(FxRobot robot) {
+        TextField generations = robot.lookup("#evolution-generations").queryAs(TextField.class);
+        robot.interact(generations::requestFocus);
+        robot.interact(generations::selectAll);
+        robot.write("7");
+        assertThat(model.generationsProperty().get()).isEqualTo(50); // no Enter yet, the focus still there
+        robot.interact(pane::commitPendingEdit);
+        assertThat(model.generationsProperty().get()).isEqualTo(7);
+        assertThat(model.config().orElseThrow().evolution().generations()).isEqualTo(7);
+    }
+
+    @Test
     void aValueOutOfRangeGetsCoresMessageAndTheResetButtonRestoresTableOne(FxRobot robot) {
         TextField population = robot.lookup("#evolution-population").queryAs(TextField.class);
         robot.interact(population::requestFocus);

@@ -65,6 +65,26 @@ public final class SetupPane {
         return root;
     }
 
+    /**
+     * Commits the text of the field being typed in, as Enter would. Menu items and shortcuts do not take the focus,
+     * so the window calls this before it saves or starts a run, lest a typed value be left out.
+     */
+    public void commitPendingEdit() {
+        if (root.getScene() != null && root.getScene().getFocusOwner() instanceof javafx.scene.control.TextField f
+                && isInside(f) && f.getOnAction() != null) {
+            f.getOnAction().handle(new javafx.event.ActionEvent(f, f));
+        }
+    }
+
+    private boolean isInside(Node n) {
+        for (Node p = n; p != null; p = p.getParent()) {
+            if (p == root) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     /** The sphere preview's model (its rotation, and the click that adds a vertex). */
     public SpherePreviewViewModel preview() {
         return preview;
