@@ -162,6 +162,7 @@ final class MainMenus {
         }
         item.setOnAction(e -> {
             try {
+                window.commitPendingEdits(); // a value typed without Enter counts, as menu items take no focus
                 action.run();
             } catch (RuntimeException ex) {
                 model.report(ex);

@@ -93,7 +93,8 @@ public final class MainViewModel {
     /** The keys a dataset is made from: an edit of one of them regenerates it. */
     private static Observable[] datasetKeys(SetupViewModel s) {
         return new Observable[] {s.limbAxisProperty(), s.shapeProperty(), s.coneCenterProperty(),
-                s.coneRadiusDegProperty(), s.polygonCenterProperty(), s.vertices(), s.samplerProperty(),
+                s.coneRadiusDegProperty(), s.polygonCenterProperty(), s.vertices(), s.dataset().samplerKindProperty(),
+                s.dataset().twistMinDegProperty(), s.dataset().twistMaxDegProperty(),
                 s.trainProperty(), s.validationProperty(), s.testProperty(), s.hemisphereProperty(), s.targetProperty(),
                 s.inputModeProperty(), s.invalidShareProperty(), s.datasetSeedProperty()};
     }

@@ -2,6 +2,8 @@ package org.evojoint.gui.app;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Optional;
 import java.util.function.Consumer;
 
@@ -35,6 +37,7 @@ public final class MainWindow {
     private final BorderPane root = new BorderPane();
     private final TabPane tabs = new TabPane();
     private final Label status = new Label();
+    private final List<Runnable> pendingEditCommitters = new ArrayList<>();
 
     /** The application's window: dialogs of JavaFX, recent files in the user's configuration directory. */
     public MainWindow(Workspace workspace, Stage stage) {
@@ -133,6 +136,19 @@ public final class MainWindow {
         tab.setId(id);
         tabs.getTabs().add(tab);
         return tab;
+    }
+
+    /**
+     * Registers what commits a view's half-typed edit (a text field left without Enter), which every menu command
+     * runs first: menu items take no focus, so without it Save or Start would miss the value on screen.
+     */
+    public void addPendingEditCommitter(Runnable committer) {
+        pendingEditCommitters.add(committer);
+    }
+
+    /** Commits every view's half-typed edit (see {@link #addPendingEditCommitter}). */
+    public void commitPendingEdits() {
+        pendingEditCommitters.forEach(Runnable::run);
     }
 
     /** File, Quit: closes the window unless the user cancels at unsaved changes or at a run still running. */
