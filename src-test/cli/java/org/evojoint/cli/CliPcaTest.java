@@ -43,7 +43,11 @@ class CliPcaTest {
                         + "\\(\\+0\\.000000, \\+0\\.000000, \\+1\\.000000, \\+0\\.000000\\)$")
                 .doesNotContain("-0.000000")
                 .doesNotContainPattern("(?m)^  5\\s")
-                .contains("variance of the contributions: ", "rotation between the first component and the identity: ");
+                .contains("variance of the contributions: ", "rotation between the first component and the identity: ")
+                // swing about Y: the last component, the Y axis, is half a turn from the identity
+                .containsPattern("(?m)^  population variance of the contributions: [0-9.]+$")
+                .containsPattern("(?m)^  rotation between each component and the identity: "
+                        + "[0-9.]+, [0-9.]+, [0-9.]+, 180\\.0000 deg$");
     }
 
     @Test
@@ -59,11 +63,14 @@ class CliPcaTest {
             JsonNode c = j.get("components").get(i);
             assertThat(c.get("eigenvalue").asDouble()).isEqualTo(expected.eigenvalues()[i]);
             assertThat(c.get("contributionPercent").asDouble()).isEqualTo(expected.contributions()[i]);
+            assertThat(c.get("angleToIdentityDeg").asDouble()).isEqualTo(expected.angleToIdentityDeg(i));
             for (int k = 0; k < 4; k++) {
                 assertThat(c.get("eigenvector").get(k).asDouble()).isEqualTo(expected.eigenvectors()[i][k]);
             }
         }
         assertThat(j.get("contributionVariance").asDouble()).isEqualTo(expected.contributionVariance());
+        assertThat(j.get("contributionPopulationVariance").asDouble())
+                .isEqualTo(expected.contributionPopulationVariance());
         assertThat(j.get("firstComponentAngleDeg").asDouble()).isEqualTo(expected.firstComponentAngleDeg());
     }
 

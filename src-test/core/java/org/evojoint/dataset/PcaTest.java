@@ -102,6 +102,14 @@ class PcaTest {
         assertThat(pca.contributionVariance()).isCloseTo(var, within(1e-9));
         assertThat(pca.firstComponentAngleDeg()).isCloseTo(Math.toDegrees(2 * Math.acos(Math.abs(v[0][0]))),
                 within(1e-9));
+        double populationVariance = 0;
+        for (int i = 0; i < 4; i++) {
+            populationVariance += (pct[i] - mean) * (pct[i] - mean) / 4;
+            assertThat(pca.angleToIdentityDeg(i)).as("component %d", i)
+                    .isCloseTo(Math.toDegrees(2 * Math.acos(Math.abs(v[i][0]))), within(1e-6));
+        }
+        assertThat(pca.contributionPopulationVariance()).isCloseTo(populationVariance, within(1e-9));
+        assertThat(pca.angleToIdentityDeg(0)).isEqualTo(pca.firstComponentAngleDeg());
     }
 
     /** Eight points on the axes with sums of squares 4, 3, 3 and 0: contributions 40, 30, 30, 0 per cent. */
@@ -122,6 +130,11 @@ class PcaTest {
         assertThat(pca.eigenvectors()[0]).containsExactly(new double[] {1, 0, 0, 0}, within(1e-12));
         assertThat(pca.eigenvectors()[3]).containsExactly(new double[] {0, 0, 0, 1}, within(1e-12));
         assertThat(pca.firstComponentAngleDeg()).isCloseTo(0, within(1e-9));
+        // the other three components lie in the x, y, z space: half a turn from the identity
+        for (int i = 1; i < 4; i++) {
+            assertThat(pca.angleToIdentityDeg(i)).isCloseTo(180, within(1e-9));
+        }
+        assertThat(pca.contributionPopulationVariance()).isCloseTo(225, within(1e-8));
     }
 
     /** The dominant direction (cos 30, sin 30, 0, 0) is the rotation by 60 degrees about X. */
@@ -158,6 +171,14 @@ class PcaTest {
             }
             assertThat(v[big]).isPositive();
         }
+    }
+
+    @Test
+    void aComponentOutsideTheFourIsRefused() {
+        Pca pca = Pca.of(correlated(9, 50), 50);
+
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> pca.angleToIdentityDeg(4))
+                .isInstanceOf(IndexOutOfBoundsException.class).hasMessageContaining("not 4");
     }
 
     @Test

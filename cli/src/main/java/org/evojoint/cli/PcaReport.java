@@ -25,8 +25,13 @@ final class PcaReport {
                     pca.eigenvalues()[i], pca.contributions()[i], clean(v[0]), clean(v[1]), clean(v[2]), clean(v[3]));
         }
         out.printf(Locale.ROOT, "  variance of the contributions: %.4f%n", pca.contributionVariance());
+        out.printf(Locale.ROOT, "  population variance of the contributions: %.4f%n",
+                pca.contributionPopulationVariance());
         out.printf(Locale.ROOT, "  rotation between the first component and the identity: %.4f deg%n",
                 pca.firstComponentAngleDeg());
+        out.printf(Locale.ROOT, "  rotation between each component and the identity: %.4f, %.4f, %.4f, %.4f deg%n",
+                pca.angleToIdentityDeg(0), pca.angleToIdentityDeg(1), pca.angleToIdentityDeg(2),
+                pca.angleToIdentityDeg(3));
     }
 
     /** Values that round to zero at six decimals print as +0.000000, never as -0.000000. */
@@ -47,12 +52,14 @@ final class PcaReport {
             ObjectNode c = comps.addObject();
             c.put("eigenvalue", pca.eigenvalues()[i]);
             c.put("contributionPercent", pca.contributions()[i]);
+            c.put("angleToIdentityDeg", pca.angleToIdentityDeg(i));
             ArrayNode v = c.putArray("eigenvector");
             for (double x : pca.eigenvectors()[i]) {
                 v.add(x);
             }
         }
         o.put("contributionVariance", pca.contributionVariance());
+        o.put("contributionPopulationVariance", pca.contributionPopulationVariance());
         o.put("firstComponentAngleDeg", pca.firstComponentAngleDeg());
         return o;
     }

@@ -23,6 +23,7 @@ import org.ejml.interfaces.decomposition.EigenDecomposition_F64;
  *                             of eigenvector contributions" (40, 30, 30, 0 per cent gives 300)
  * @param firstComponentAngleDeg the rotation angle in degrees between the first principal component, read as
  *                             a unit quaternion, and the identity: {@code 2 acos |e1.w|}
+ *                             ({@link #angleToIdentityDeg(int) angleToIdentityDeg(0)})
  */
 public record Pca(int patterns, double[] mean, double[] eigenvalues, double[][] eigenvectors,
                   double[] contributions, double contributionVariance, double firstComponentAngleDeg) {
@@ -98,9 +99,33 @@ public record Pca(int patterns, double[] mean, double[] eigenvalues, double[][] 
         for (int r = 0; r < 4; r++) {
             var += (pct[r] - mp) * (pct[r] - mp) / 3;
         }
-        double[] e1 = vectors[0];
-        double angle = Math.toDegrees(2 * Math.atan2(Math.sqrt(e1[1] * e1[1] + e1[2] * e1[2] + e1[3] * e1[3]),
-                Math.abs(e1[0])));
-        return new Pca(n, mean, values, vectors, pct, var, angle);
+        return new Pca(n, mean, values, vectors, pct, var, angleToIdentity(vectors[0]));
+    }
+
+    /**
+     * The rotation angle in degrees between principal component {@code component} (0 for the first), read as a
+     * unit quaternion, and the identity: {@code 2 acos |e.w|}, from 0 (the component is the w axis) to 180 (it
+     * lies in the x, y, z space). The absolute value makes it independent of the eigenvector's sign, as a
+     * quaternion and its negation are the same rotation.
+     */
+    public double angleToIdentityDeg(int component) {
+        if (component < 0 || component >= 4) {
+            throw new IndexOutOfBoundsException("a PCA of quaternions has components 0 to 3, not " + component);
+        }
+        return angleToIdentity(eigenvectors[component]);
+    }
+
+    /**
+     * The population variance (divisor 4) of the four percentage contributions: {@code 3/4} of
+     * {@link #contributionVariance()}, the sample variance that Table II reports: 40, 30, 30 and 0 per cent give
+     * 225 here and 300 there.
+     */
+    public double contributionPopulationVariance() {
+        return contributionVariance * 3 / 4;
+    }
+
+    /** {@code 2 acos |e.w|} in degrees, through atan2, which stays accurate near 0 and 180. */
+    private static double angleToIdentity(double[] e) {
+        return Math.toDegrees(2 * Math.atan2(Math.sqrt(e[1] * e[1] + e[2] * e[2] + e[3] * e[3]), Math.abs(e[0])));
     }
 }
