@@ -382,6 +382,30 @@ class GenomeLayoutTest {
         }
     }
 
+    @Test
+    void learnAndTemplateGenesSitBeforeTheMatrixInTheDocumentedOrder() {
+        EvolutionConfig.Builder e = allOn(2, List.of(Activation.TANH, Activation.IDENTITY));
+        GenomeLayout l = layout(e.build());
+        int epochBits = e.build().epochBits();
+
+        assertThat(l.epochGeneStart()).isZero();
+        assertThat(l.stepGeneStart()).isEqualTo(epochBits);
+        assertThat(l.gainGeneStart(Activation.TANH)).isEqualTo(epochBits + GenomeLayout.STEP_BITS);
+        assertThat(l.gainGeneStart(Activation.IDENTITY))
+                .isEqualTo(epochBits + GenomeLayout.STEP_BITS + GenomeLayout.GAIN_BITS);
+        assertThat(l.gainGeneStart(Activation.LOGISTIC)).as("not a template").isEqualTo(-1);
+        // the first structure bit follows the last gain bit
+        assertThat(l.linkBit(0, 4)).isEqualTo(epochBits + GenomeLayout.STEP_BITS + 2 * GenomeLayout.GAIN_BITS);
+        // a set step gene decodes through the start it reports
+        BitGenome g = BitGenome.builder(l.length()).setBits(l.stepGeneStart(), GenomeLayout.STEP_BITS, 255).build();
+        assertThat(l.initialStep(g)).isCloseTo(1, within(1e-12));
+
+        GenomeLayout plain = layout(EvolutionConfig.builder().evolveEpochs(false).build());
+        assertThat(plain.epochGeneStart()).isEqualTo(-1);
+        assertThat(plain.stepGeneStart()).isEqualTo(-1);
+        assertThat(plain.gainGeneStart(Activation.LOGISTIC)).isEqualTo(-1);
+    }
+
     private static EvolutionConfig.Builder allOn(int hidden, List<Activation> templates) {
         EvolutionConfig.Builder e = EvolutionConfig.builder();
         e.maxHidden(hidden);

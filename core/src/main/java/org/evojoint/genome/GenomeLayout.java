@@ -180,6 +180,24 @@ public final class GenomeLayout {
         return j < inputs || i >= j ? -1 : linkBit[j][i];
     }
 
+    /** The first bit of the epochs gene ({@link EvolutionConfig#epochBits()} bits), or -1 when epochs do not evolve. */
+    public int epochGeneStart() {
+        return epochStart;
+    }
+
+    /** The first bit of the initial-step gene ({@link #STEP_BITS} bits), or -1 when the step does not evolve. */
+    public int stepGeneStart() {
+        return stepStart;
+    }
+
+    /**
+     * The first bit of template {@code a}'s gain gene ({@link #GAIN_BITS} bits), or -1 when templates do not evolve
+     * or {@code a} is not one of them.
+     */
+    public int gainGeneStart(Activation a) {
+        return gainStart[a.ordinal()];
+    }
+
     public int nodeGeneStart(int node) {
         return nodeGeneStart[node];
     }
