@@ -1,0 +1,60 @@
+package org.evojoint.gui.genome;
+
+import javafx.scene.paint.Color;
+
+/** The genome grid's palette: one colour per cell state, and the same hue lightened for cells that are introns. */
+public final class GridColors {
+
+    public static final Color BACKGROUND = Color.web("#fafafa");
+    public static final Color GRID_LINE = Color.web("#d4d4d4");
+    public static final Color BLOCK_LINE = Color.web("#505050");
+    public static final Color HOVER = Color.web("#d7301f");
+    public static final Color LINK_ON = Color.web("#1b4f9c");
+    public static final Color LINK_OFF = Color.WHITE;
+    public static final Color FIXED_LINK = Color.web("#2a7f62");
+    public static final Color INPUT = Color.web("#8c8c8c");
+    public static final Color UNEXPRESSED_NODE = Color.WHITE;
+    /** By activation index 1, 2, 3 (logistic, tanh, identity). */
+    private static final Color[] ACTIVATION = {Color.web("#e08214"), Color.web("#8073ac"), Color.web("#5aae61")};
+
+    /** How far towards white an intron's colour is moved. */
+    private static final double DIM = 0.7;
+
+    private GridColors() {
+    }
+
+    /** The fill of {@code c}, or null for cells left blank (above the diagonal, impossible links). */
+    public static Color fill(GridCell c) {
+        Color base;
+        switch (c.kind()) {
+            case LINK:
+                base = c.on() ? LINK_ON : LINK_OFF;
+                break;
+            case FIXED_LINK:
+                base = FIXED_LINK;
+                break;
+            case INPUT:
+                base = INPUT;
+                break;
+            case NODE:
+                base = activation(c.value());
+                break;
+            default:
+                return null;
+        }
+        return c.expressed() ? base : dim(base);
+    }
+
+    /** The colour of activation index {@code index} (0: not expressed). */
+    public static Color activation(int index) {
+        return index <= 0 || index > ACTIVATION.length ? UNEXPRESSED_NODE : ACTIVATION[index - 1];
+    }
+
+    /** {@code c} moved towards white, for what does not reach the phenotype; white and light greys get darker. */
+    public static Color dim(Color c) {
+        if (c.getBrightness() > 0.97 && c.getSaturation() < 0.05) {
+            return Color.web("#e6e6e6");
+        }
+        return c.interpolate(Color.WHITE, DIM);
+    }
+}
