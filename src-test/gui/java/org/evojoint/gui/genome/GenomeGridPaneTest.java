@@ -72,12 +72,28 @@ class GenomeGridPaneTest {
     }
 
     @Test
+    void aLinkTheDecoderDropsIsDrawnPaleAndOneItKeepsDark(FxRobot robot) {
+        robot.interact(() -> workspace.memberProperty().set(Genomes.member(Genomes.SMALL, Genomes.handBuilt(), 1)));
+        WaitForAsyncUtils.waitForFxEvents();
+        WritableImage[] shot = new WritableImage[1];
+        robot.interact(() -> shot[0] = pane.canvas().canvas().snapshot(null, null));
+
+        Point2D kept = pane.canvas().cellCenter(4, 0), dropped = pane.canvas().cellCenter(5, 1);
+
+        assertThat(distance(shot[0].getPixelReader().getColor((int) kept.getX(), (int) kept.getY()), GridColors.LINK_ON))
+                .isLessThan(0.02);
+        Color pale = shot[0].getPixelReader().getColor((int) dropped.getX(), (int) dropped.getY());
+        assertThat(distance(pale, GridColors.dim(GridColors.LINK_ON))).isLessThan(0.02);
+        assertThat(pale.getBrightness()).isGreaterThan(GridColors.LINK_ON.getBrightness() + 0.1);
+    }
+
+    @Test
     void hoveringACellNamesIt(FxRobot robot) {
         robot.interact(() -> workspace.memberProperty().set(Genomes.member(Genomes.SMALL, Genomes.handBuilt(), 1)));
         WaitForAsyncUtils.waitForFxEvents();
         Point2D p = pane.canvas().cellCenter(5, 1);
 
-        robot.moveTo(pane.canvas().canvas().localToScreen(p.getX(), p.getY()));
+        robot.moveTo(pane.canvas().overlay().localToScreen(p.getX(), p.getY()));
         WaitForAsyncUtils.waitForFxEvents();
 
         assertThat(robot.lookup("#genome-status").queryAs(Label.class).getText())

@@ -13,7 +13,8 @@ import javafx.scene.text.TextAlignment;
 /**
  * The Miller matrix drawn on one canvas (a few thousand cells for 40 and more hidden nodes cost one redraw, not a
  * scene node each): row labels on the left, column labels on top, the input, hidden and output blocks separated
- * by darker lines, and the hovered cell outlined. The canvas fills the region and redraws when it is resized.
+ * by darker lines. The hovered cell is outlined on a second, transparent canvas above, so that moving the pointer
+ * redraws one outline, not the grid. The canvases fill the region and redraw when it is resized.
  */
 public final class GenomeGridCanvas extends Region {
 
@@ -21,36 +22,44 @@ public final class GenomeGridCanvas extends Region {
 
     private final GenomeGridViewModel model;
     private final Canvas canvas = new Canvas();
+    private final Canvas overlay = new Canvas();
     private double left, top, cell;
     private int hoverRow = -1, hoverColumn = -1;
 
     public GenomeGridCanvas(GenomeGridViewModel model) {
         this.model = model;
-        getChildren().add(canvas);
+        getChildren().addAll(canvas, overlay);
         setMinSize(200, 200);
         setPrefSize(640, 640);
         model.gridProperty().addListener((o, was, now) -> {
             hoverRow = -1;
             draw();
         });
-        canvas.setOnMouseMoved(e -> hover(e.getX(), e.getY()));
-        canvas.setOnMouseExited(e -> {
+        overlay.setOnMouseMoved(e -> hover(e.getX(), e.getY()));
+        overlay.setOnMouseExited(e -> {
             hoverRow = -1;
             model.clearHover();
-            draw();
+            drawHover();
         });
     }
 
     @Override
     protected void layoutChildren() {
-        canvas.setWidth(Math.max(1, getWidth()));
-        canvas.setHeight(Math.max(1, getHeight()));
+        for (Canvas c : new Canvas[] {canvas, overlay}) {
+            c.setWidth(Math.max(1, getWidth()));
+            c.setHeight(Math.max(1, getHeight()));
+        }
         draw();
     }
 
-    /** The canvas, for tests that read its pixels. */
+    /** The grid's canvas, for tests that read its pixels. */
     public Canvas canvas() {
         return canvas;
+    }
+
+    /** The transparent canvas above the grid that takes the pointer and outlines the hovered cell. */
+    public Canvas overlay() {
+        return overlay;
     }
 
     /** The centre of cell {@code row}, {@code column} in canvas coordinates, as last drawn. */
@@ -78,7 +87,7 @@ public final class GenomeGridCanvas extends Region {
             hoverRow = row;
             hoverColumn = col;
             model.hover(row, col);
-            draw();
+            drawHover();
         }
     }
 
@@ -90,19 +99,26 @@ public final class GenomeGridCanvas extends Region {
         GenomeGrid g = model.gridProperty().get();
         if (g == null) {
             cell = 0;
+            drawHover();
             return;
         }
         int n = g.size();
         double guess = Math.max(2, Math.min(w, h) / (n + 3));
         Font font = Font.font(Math.max(7, Math.min(12, guess * 0.8)));
         double labels = widestLabel(g, font) + 6;
-        cell = Math.max(2, Math.floor(Math.min((w - labels - 2 * PAD) / n, (h - labels - 2 * PAD) / n)));
+        cell = Math.max(1, Math.floor(Math.min((w - labels - 2 * PAD) / n, (h - labels - 2 * PAD) / n)));
         left = PAD + labels;
         top = PAD + labels;
         drawCells(gc, g);
         drawLines(gc, g);
         drawLabels(gc, g, font);
-        if (hoverRow >= 0) {
+        drawHover();
+    }
+
+    private void drawHover() {
+        GraphicsContext gc = overlay.getGraphicsContext2D();
+        gc.clearRect(0, 0, overlay.getWidth(), overlay.getHeight());
+        if (hoverRow >= 0 && cell > 0) {
             gc.setStroke(GridColors.HOVER);
             gc.setLineWidth(2);
             gc.strokeRect(left + hoverColumn * cell, top + hoverRow * cell, cell, cell);
