@@ -16,7 +16,8 @@ import org.evojoint.network.Topology;
  * outputs), row = target and column = source, structure bits below the diagonal, neuron genes on it, and the learn
  * and template genes beside it. Which cells matter is read from the decoded {@link Phenotype}, never guessed: a
  * node is active when the decoder kept it, a link cell is expressed when both its nodes are active (the decoder
- * keeps exactly the switched-on links between active nodes), everything else is an intron. Immutable.
+ * keeps exactly the switched-on links between active nodes), everything else is an intron. Immutable; cells are
+ * made when asked for, so a genome of a thousand hidden nodes does not hold a million of them.
  */
 public final class GenomeGrid {
 
@@ -24,9 +25,9 @@ public final class GenomeGrid {
     private final BitGenome genome;
     private final Phenotype phenotype;
     private final int n;
-    private final GridCell[] cells;
     private final boolean[] active;
     private final List<LearnGene> learnGenes;
+    private final int expressedBits;
 
     private GenomeGrid(GenomeLayout layout, BitGenome genome) {
         this.layout = layout;
@@ -38,13 +39,18 @@ public final class GenomeGrid {
         for (int p = 0; p < t.nodeCount(); p++) {
             active[t.nodeId(p)] = true;
         }
-        this.cells = new GridCell[n * n];
+        this.learnGenes = List.copyOf(readLearnGenes());
+        int bits = 0;
+        for (LearnGene gene : learnGenes) {
+            bits += gene.bits();
+        }
         for (int row = 0; row < n; row++) {
-            for (int col = 0; col < n; col++) {
-                cells[row * n + col] = cellAt(row, col);
+            for (int col = 0; col <= row; col++) {
+                GridCell c = cellAt(row, col);
+                bits += c.expressed() ? c.bits() : 0;
             }
         }
-        this.learnGenes = List.copyOf(readLearnGenes());
+        this.expressedBits = bits;
     }
 
     /** The grid of {@code genome}, decoded with {@code layout}. */
@@ -119,7 +125,7 @@ public final class GenomeGrid {
         if (row < 0 || row >= n || column < 0 || column >= n) {
             throw new IndexOutOfBoundsException("cell (" + row + ", " + column + ") of a " + n + " x " + n + " grid");
         }
-        return cells[row * n + column];
+        return cellAt(row, column);
     }
 
     /** Whether the decoder kept {@code node} (inputs and outputs always; hidden nodes on an input-output path). */
@@ -148,16 +154,7 @@ public final class GenomeGrid {
 
     /** Bits that affect the phenotype: the evolving learn genes and the bits of expressed cells. */
     public int expressedBitCount() {
-        int count = 0;
-        for (LearnGene g : learnGenes) {
-            count += g.bits();
-        }
-        for (GridCell c : cells) {
-            if (c.expressed()) {
-                count += c.bits();
-            }
-        }
-        return count;
+        return expressedBits;
     }
 
     /** One line for a title: active hidden nodes, links and expressed bits. */

@@ -29,7 +29,7 @@ public final class GenomeGridCanvas extends Region {
     public GenomeGridCanvas(GenomeGridViewModel model) {
         this.model = model;
         getChildren().addAll(canvas, overlay);
-        setMinSize(200, 200);
+        setMinSize(100, 100);
         setPrefSize(640, 640);
         model.gridProperty().addListener((o, was, now) -> {
             hoverRow = -1;

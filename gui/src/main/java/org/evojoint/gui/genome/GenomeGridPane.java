@@ -45,6 +45,7 @@ public final class GenomeGridPane {
         root.setRight(genes);
         root.setBottom(new VBox(4, legend(), status));
         root.setPadding(new Insets(8));
+        Clipping.clipToBounds(root);
         BorderPane.setMargin(title, new Insets(0, 0, 6, 0));
         BorderPane.setMargin(genes, new Insets(0, 0, 0, 10));
     }
@@ -94,9 +95,11 @@ public final class GenomeGridPane {
                 swatch(GridColors.activation(1), "1 logistic"),
                 swatch(GridColors.activation(2), "2 tanh"),
                 swatch(GridColors.activation(3), "3 identity"),
-                swatch(GridColors.activation(0), "0 not expressed"),
-                new Label("rows: target node, columns: source node; blank: no link possible; pale: not in the network"));
-        return p;
+                swatch(GridColors.activation(0), "0 not expressed"));
+        Label how = new Label("rows: target node, columns: source node; blank: no link possible; pale: not in the"
+                + " network");
+        how.setWrapText(true);
+        return new VBox(4, p, how);
     }
 
     private static Node swatch(Color c, String text) {

@@ -32,7 +32,7 @@ public final class NetworkGraphCanvas extends Region {
     public NetworkGraphCanvas(NetworkGraphViewModel model) {
         this.model = model;
         getChildren().add(canvas);
-        setMinSize(200, 160);
+        setMinSize(100, 100);
         setPrefSize(700, 500);
         model.graphProperty().addListener((o, was, now) -> {
             hovered = -1;

@@ -38,6 +38,7 @@ public final class NetworkGraphPane {
         root.setCenter(canvas);
         root.setBottom(new VBox(4, legend(), status));
         root.setPadding(new Insets(8));
+        Clipping.clipToBounds(root);
         BorderPane.setMargin(title, new Insets(0, 0, 6, 0));
     }
 
@@ -62,10 +63,11 @@ public final class NetworkGraphPane {
                 dot(GridColors.INPUT, "input"),
                 dot(GridColors.activation(1), "logistic"),
                 dot(GridColors.activation(2), "tanh"),
-                dot(GridColors.activation(3), "identity"),
-                new Label("width and saturation grow with |weight| up to its 90th percentile (gains folded, as in a net file);"
-                        + " columns: inputs, hidden nodes by depth, outputs"));
-        return p;
+                dot(GridColors.activation(3), "identity"));
+        Label how = new Label("width and saturation grow with |weight| up to its 90th percentile (gains folded, as in"
+                + " a net file); columns: inputs, hidden nodes by depth, outputs");
+        how.setWrapText(true);
+        return new VBox(4, p, how);
     }
 
     private static Node line(Color c, double width, String text) {
