@@ -72,6 +72,8 @@ class GenomeGridTest {
         assertThat(grid.size()).isEqualTo(11);
         assertThat(grid.cell(0, 4).kind()).isEqualTo(GridCell.Kind.EMPTY);
         assertThat(grid.cell(3, 1).kind()).as("into an input").isEqualTo(GridCell.Kind.IMPOSSIBLE);
+        assertThat(grid.describe(3, 1)).endsWith("not a possible link (inputs receive no links)");
+        assertThat(grid.describe(0, 4)).contains("above the diagonal");
         assertThat(grid.cell(10, 9).kind()).as("output to output in the GMLP").isEqualTo(GridCell.Kind.LINK);
     }
 

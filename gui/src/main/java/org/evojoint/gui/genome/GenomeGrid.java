@@ -172,7 +172,8 @@ public final class GenomeGrid {
             case EMPTY:
                 return from + " -> " + to + ": above the diagonal, no link (the network is feed-forward)";
             case IMPOSSIBLE:
-                return from + " -> " + to + ": not a possible link (connectivity or hidden layers rule it out)";
+                return from + " -> " + to + ": not a possible link (" + (row < layout.inputCount()
+                        ? "inputs receive no links)" : "connectivity or hidden layers rule it out)");
             case INPUT:
                 return to + ": an input, no gene";
             case NODE:

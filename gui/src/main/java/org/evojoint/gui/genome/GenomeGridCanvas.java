@@ -4,6 +4,8 @@ import javafx.geometry.Point2D;
 import javafx.geometry.VPos;
 import javafx.scene.canvas.Canvas;
 import javafx.scene.canvas.GraphicsContext;
+import javafx.scene.image.PixelFormat;
+import javafx.scene.image.WritableImage;
 import javafx.scene.layout.Region;
 import javafx.scene.paint.Color;
 import javafx.scene.text.Font;
@@ -19,6 +21,8 @@ import javafx.scene.text.TextAlignment;
 public final class GenomeGridCanvas extends Region {
 
     private static final double PAD = 4;
+    /** Cells below this side (pixels) have no borders and are drawn as an image. */
+    private static final double SMALL_CELL = 5;
 
     private final GenomeGridViewModel model;
     private final Canvas canvas = new Canvas();
@@ -126,6 +130,10 @@ public final class GenomeGridCanvas extends Region {
     }
 
     private void drawCells(GraphicsContext gc, GenomeGrid g) {
+        if (cell < SMALL_CELL) {
+            drawCellsAsImage(gc, g);
+            return;
+        }
         int n = g.size();
         boolean text = cell >= 11;
         gc.setFont(Font.font(Math.min(12, cell * 0.7)));
@@ -149,10 +157,38 @@ public final class GenomeGridCanvas extends Region {
         }
     }
 
+    /**
+     * Small cells (hundreds of hidden nodes) as one pixel each of an {@code N x N} image scaled up without
+     * smoothing: a thousand hidden nodes are half a million cells, too many for one fill command each.
+     */
+    private void drawCellsAsImage(GraphicsContext gc, GenomeGrid g) {
+        int n = g.size();
+        int[] argb = new int[n * n];
+        int background = argb(GridColors.BACKGROUND);
+        java.util.Arrays.fill(argb, background);
+        for (int row = 0; row < n; row++) {
+            for (int col = 0; col <= row; col++) {
+                Color fill = GridColors.fill(g.cell(row, col));
+                if (fill != null) {
+                    argb[row * n + col] = argb(fill);
+                }
+            }
+        }
+        WritableImage image = new WritableImage(n, n);
+        image.getPixelWriter().setPixels(0, 0, n, n, PixelFormat.getIntArgbInstance(), argb, 0, n);
+        gc.setImageSmoothing(false);
+        gc.drawImage(image, left, top, n * cell, n * cell);
+    }
+
+    private static int argb(Color c) {
+        return (int) Math.round(c.getOpacity() * 255) << 24 | (int) Math.round(c.getRed() * 255) << 16
+                | (int) Math.round(c.getGreen() * 255) << 8 | (int) Math.round(c.getBlue() * 255);
+    }
+
     private void drawLines(GraphicsContext gc, GenomeGrid g) {
         int n = g.size();
         double size = n * cell;
-        if (cell >= 5) {
+        if (cell >= SMALL_CELL) {
             // cell borders around the cells that hold something; impossible links stay blank
             gc.setStroke(GridColors.GRID_LINE);
             gc.setLineWidth(1);

@@ -19,30 +19,33 @@ public final class GridColors {
 
     /** How far towards white an intron's colour is moved. */
     private static final double DIM = 0.7;
+    /** The dimmed colours, made once: the grid asks for one per cell, half a million for a thousand hidden nodes. */
+    private static final Color LINK_ON_DIM = dim(LINK_ON), LINK_OFF_DIM = dim(LINK_OFF),
+            FIXED_LINK_DIM = dim(FIXED_LINK), INPUT_DIM = dim(INPUT), UNEXPRESSED_DIM = dim(UNEXPRESSED_NODE);
+    private static final Color[] ACTIVATION_DIM = {dim(ACTIVATION[0]), dim(ACTIVATION[1]), dim(ACTIVATION[2])};
 
     private GridColors() {
     }
 
     /** The fill of {@code c}, or null for cells left blank (above the diagonal, impossible links). */
     public static Color fill(GridCell c) {
-        Color base;
+        boolean bright = c.expressed();
         switch (c.kind()) {
             case LINK:
-                base = c.on() ? LINK_ON : LINK_OFF;
-                break;
+                return c.on() ? (bright ? LINK_ON : LINK_ON_DIM) : (bright ? LINK_OFF : LINK_OFF_DIM);
             case FIXED_LINK:
-                base = FIXED_LINK;
-                break;
+                return bright ? FIXED_LINK : FIXED_LINK_DIM;
             case INPUT:
-                base = INPUT;
-                break;
+                return bright ? INPUT : INPUT_DIM;
             case NODE:
-                base = activation(c.value());
-                break;
+                int i = c.value();
+                if (i <= 0 || i > ACTIVATION.length) {
+                    return bright ? UNEXPRESSED_NODE : UNEXPRESSED_DIM;
+                }
+                return bright ? ACTIVATION[i - 1] : ACTIVATION_DIM[i - 1];
             default:
                 return null;
         }
-        return c.expressed() ? base : dim(base);
     }
 
     /** The colour of activation index {@code index} (0: not expressed). */
