@@ -119,6 +119,40 @@ class GenomeGridPaneTest {
         Snapshots.save(shot[0], "genome-grid-48-hidden");
     }
 
+    /** Hundreds of hidden nodes make cells of a few pixels, drawn as an image: each still has its state's colour. */
+    @Test
+    void smallCellsOfThreeHundredHiddenNodesKeepTheirColours(FxRobot robot) {
+        ShownMember big = Genomes.randomMember(new org.evojoint.genome.GenomeLayout(4, 4,
+                org.evojoint.config.EvolutionConfig.builder().maxHidden(300).build(),
+                org.evojoint.config.TrainingConfig.DEFAULT), 5, 0.05);
+        robot.interact(() -> workspace.memberProperty().set(big));
+        WaitForAsyncUtils.waitForFxEvents();
+        GenomeGrid grid = pane.model().gridProperty().get();
+        WritableImage[] shot = new WritableImage[1];
+        robot.interact(() -> shot[0] = pane.canvas().canvas().snapshot(null, null));
+
+        assertThat(pane.canvas().cellSize()).isLessThan(5);
+        int checked = 0;
+        for (int row = 0; row < grid.size(); row += 7) {
+            for (int col = 0; col <= row; col += 5) {
+                Color expected = GridColors.fill(grid.cell(row, col));
+                if (expected == null || nextToABlockLine(grid, row) || nextToABlockLine(grid, col)) {
+                    continue; // the lines between blocks cover most of a cell this small
+                }
+                Point2D p = pane.canvas().cellCenter(row, col);
+                Color seen = shot[0].getPixelReader().getColor((int) p.getX(), (int) p.getY());
+                assertThat(distance(seen, expected)).as("%s", grid.describe(row, col)).isLessThan(0.02);
+                checked++;
+            }
+        }
+        assertThat(checked).isGreaterThan(1000);
+    }
+
+    private static boolean nextToABlockLine(GenomeGrid g, int k) {
+        int hidden = g.inputCount(), outputs = g.size() - g.outputCount();
+        return k == 0 || k == g.size() - 1 || Math.abs(k - hidden) <= 1 || Math.abs(k - outputs) <= 1;
+    }
+
     private static double distance(Color a, Color b) {
         return Math.max(Math.abs(a.getRed() - b.getRed()), Math.max(Math.abs(a.getGreen() - b.getGreen()),
                 Math.abs(a.getBlue() - b.getBlue())));
