@@ -14,7 +14,7 @@ import javafx.stage.Stage;
 import org.evojoint.dataset.Pca;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.fx.Snapshots;
+import org.evojoint.gui.fx.PngSnapshots;
 import org.evojoint.gui.workspace.Workspace;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
@@ -58,7 +58,7 @@ class DatasetPaneTest {
                         expected.contributions()[3]);
         WritableImage[] shot = new WritableImage[1];
         robot.interact(() -> shot[0] = pane.node().snapshot(null, null));
-        Snapshots.save(shot[0], "dataset-view");
+        PngSnapshots.save(shot[0], "dataset-view");
 
         ChoiceBox<PatternChoice> choice = robot.lookup("#dataset-patterns").queryAs(ChoiceBox.class);
         robot.interact(() -> choice.setValue(PatternChoice.TEST));

@@ -32,6 +32,14 @@ final class Evolved {
         return best;
     }
 
+    private static void deleteTree(Path dir) throws IOException {
+        try (java.util.stream.Stream<Path> files = Files.walk(dir)) {
+            for (Path p : files.sorted(Comparator.reverseOrder()).toList()) {
+                Files.delete(p);
+            }
+        }
+    }
+
     private static ShownMember evolve() {
         RunConfig config = ConfigReader.parse("{\"name\": \"genome-view\","
                 + " \"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
@@ -51,6 +59,8 @@ final class Evolved {
                 Member fittest = generations.get(0).members().stream()
                         .max(Comparator.comparingDouble(Member::fitness)).orElseThrow();
                 return new ShownMember(fittest, run.layout(), generations.get(0).number(), 1);
+            } finally {
+                deleteTree(dir);
             }
         } catch (IOException e) {
             throw new UncheckedIOException(e);

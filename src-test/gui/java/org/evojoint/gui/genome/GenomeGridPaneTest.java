@@ -12,7 +12,7 @@ import javafx.stage.Stage;
 
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.fx.Snapshots;
+import org.evojoint.gui.fx.PngSnapshots;
 import org.evojoint.gui.workspace.ShownMember;
 import org.evojoint.gui.workspace.Workspace;
 import org.junit.jupiter.api.Test;
@@ -49,7 +49,7 @@ class GenomeGridPaneTest {
             shot[0] = pane.canvas().canvas().snapshot(null, null);
             shot[1] = pane.node().snapshot(null, null);
         });
-        Snapshots.save(shot[1], "genome-grid");
+        PngSnapshots.save(shot[1], "genome-grid");
 
         int checked = 0;
         for (int row = 0; row < grid.size(); row++) {
@@ -116,7 +116,7 @@ class GenomeGridPaneTest {
         assertThat(last.getY()).isLessThan(canvas.getHeight());
         WritableImage[] shot = new WritableImage[1];
         robot.interact(() -> shot[0] = pane.node().snapshot(null, null));
-        Snapshots.save(shot[0], "genome-grid-48-hidden");
+        PngSnapshots.save(shot[0], "genome-grid-48-hidden");
     }
 
     /** Hundreds of hidden nodes make cells of a few pixels, drawn as an image: each still has its state's colour. */

@@ -10,7 +10,7 @@ import javafx.stage.Stage;
 
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.fx.Snapshots;
+import org.evojoint.gui.fx.PngSnapshots;
 import org.evojoint.gui.workspace.Workspace;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
@@ -48,6 +48,6 @@ class GenomeViewTest {
         assertThat(view.grid().canvas().cellSize()).isGreaterThan(10);
         WritableImage[] shot = new WritableImage[1];
         robot.interact(() -> shot[0] = view.node().snapshot(null, null));
-        Snapshots.save(shot[0], "genome-view");
+        PngSnapshots.save(shot[0], "genome-view");
     }
 }

@@ -12,8 +12,8 @@ import javafx.stage.Stage;
 
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.fx.Samples;
-import org.evojoint.gui.fx.Snapshots;
+import org.evojoint.gui.fx.PngSnapshots;
+import org.evojoint.gui.fx.SampleFiles;
 import org.evojoint.gui.workspace.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 import org.evojoint.netfile.NetFile;
@@ -45,7 +45,7 @@ class NetworkGraphPaneTest {
         WaitForAsyncUtils.waitForFxEvents();
         NetworkGraph g = pane.model().graphProperty().get();
         WritableImage[] shot = snapshot(robot);
-        Snapshots.save(shot[1], "network-graph");
+        PngSnapshots.save(shot[1], "network-graph");
 
         for (NetworkGraph.GraphNode n : g.nodes()) {
             Point2D p = pane.canvas().position(n);
@@ -67,11 +67,11 @@ class NetworkGraphPaneTest {
 
     @Test
     void aNetOpenedFromJsonIsShownAndHoveringANodeDescribesIt(FxRobot robot) {
-        NetFile file = NetFile.read(Samples.file("nets/irregular-shoulder.net.json"));
+        NetFile file = NetFile.read(SampleFiles.file("nets/irregular-shoulder.net.json"));
         robot.interact(() -> workspace.netProperty().set(new ShownNet(file, "irregular-shoulder.net.json", null)));
         WaitForAsyncUtils.waitForFxEvents();
         NetworkGraph g = pane.model().graphProperty().get();
-        Snapshots.save(snapshot(robot)[1], "network-graph-net-file");
+        PngSnapshots.save(snapshot(robot)[1], "network-graph-net-file");
 
         NetworkGraph.GraphNode out = g.nodes().get(g.nodes().size() - 1);
         Point2D p = pane.canvas().position(out);

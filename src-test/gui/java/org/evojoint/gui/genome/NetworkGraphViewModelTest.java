@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.SimpleObjectProperty;
 
-import org.evojoint.gui.fx.Samples;
+import org.evojoint.gui.fx.SampleFiles;
 import org.evojoint.gui.workspace.ShownMember;
 import org.evojoint.gui.workspace.ShownNet;
 import org.evojoint.netfile.NetFile;
@@ -23,7 +23,7 @@ class NetworkGraphViewModelTest {
         assertThat(vm.graphProperty().get()).isNull();
         assertThat(vm.titleProperty().get()).isEqualTo(NetworkGraphViewModel.NOTHING);
 
-        NetFile file = NetFile.read(Samples.file("nets/regular-cone-20.net.json"));
+        NetFile file = NetFile.read(SampleFiles.file("nets/regular-cone-20.net.json"));
         net.set(new ShownNet(file, "regular-cone-20.net.json", null));
         assertThat(vm.graphProperty().get().links()).hasSize(file.network().topology().linkCount());
         assertThat(vm.titleProperty().get()).startsWith("Network of regular-cone-20.net.json: ");

@@ -13,11 +13,11 @@ import javafx.scene.image.PixelReader;
 
 /**
  * Saves snapshots of views as PNG files when the system property {@code evojoint.screenshots} names a directory
- * (run the view tests with {@code -Devojoint.screenshots=/tmp/shots} to look at them); otherwise does nothing.
+ * (run the view tests with {@code -Devojoint.screenshots=/tmp/shots} to look at them; give an absolute path, the tests run in gui/); otherwise does nothing.
  */
-public final class Snapshots {
+public final class PngSnapshots {
 
-    private Snapshots() {
+    private PngSnapshots() {
     }
 
     /** Writes {@code image} to {@code name}.png in the screenshot directory, if one is set. */

@@ -4,9 +4,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 /** The repository's samples/ directory, found from the working directory of a test run (the module or the root). */
-public final class Samples {
+public final class SampleFiles {
 
-    private Samples() {
+    private SampleFiles() {
     }
 
     /** {@code samples/name}. */
