@@ -41,6 +41,18 @@ class GenomeGridViewModelTest {
     }
 
     @Test
+    void aGenomeOfAnotherLayoutIsReportedInOneLine() {
+        ShownMember other = Genomes.randomMember(Genomes.layered(4), 2, 0.5);
+
+        member.set(new ShownMember(other.member(), Genomes.SMALL, 2, 1));
+
+        assertThat(vm.gridProperty().get()).isNull();
+        assertThat(vm.titleProperty().get()).startsWith("Genome of generation 2, rank 1 not shown: ")
+                .contains("the genome has " + other.member().genome().length() + " bits, the layout "
+                        + Genomes.SMALL.length()).doesNotContain("\n");
+    }
+
+    @Test
     void aMemberSelectedBeforeTheModelIsMadeIsShown() {
         ObjectProperty<ShownMember> selected = new SimpleObjectProperty<>(Genomes.randomMember(Genomes.SMALL, 4, 0.5));
 

@@ -6,6 +6,7 @@ import javafx.beans.property.ReadOnlyObjectWrapper;
 import javafx.beans.property.ReadOnlyStringProperty;
 import javafx.beans.property.ReadOnlyStringWrapper;
 
+import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.workspace.ShownMember;
 
 /**
@@ -33,7 +34,15 @@ public final class GenomeGridViewModel {
             title.set(NO_MEMBER);
             return;
         }
-        GenomeGrid g = GenomeGrid.of(m.layout(), m.member().genome());
+        GenomeGrid g;
+        try {
+            g = GenomeGrid.of(m.layout(), m.member().genome());
+        } catch (IllegalArgumentException e) {
+            // a genome that is not of this layout (it has another length): said in the title, not thrown at the view
+            grid.set(null);
+            title.set("Genome of " + m.label() + " not shown: " + ErrorMessages.of(e));
+            return;
+        }
         grid.set(g);
         title.set("Genome of " + m.label() + ": " + g.summary());
     }
