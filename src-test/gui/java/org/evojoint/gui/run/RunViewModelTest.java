@@ -17,7 +17,6 @@ import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
-import org.evojoint.gui.common.UiThread;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -28,7 +27,7 @@ class RunViewModelTest {
     Path tmp;
 
     private static RunViewModel inline() {
-        return new RunViewModel(UiThread.sameThread(), Background.inline());
+        return new RunViewModel(new SerialUi(), Background.inline());
     }
 
     @Test
@@ -240,7 +239,7 @@ class RunViewModelTest {
 
     @Test
     void aRunOnARealBackgroundCompletes() throws Exception {
-        RunViewModel vm = new RunViewModel(UiThread.sameThread(), Background.daemonPool());
+        RunViewModel vm = new RunViewModel(new SerialUi(), Background.daemonPool());
         CountDownLatch done = new CountDownLatch(1);
         vm.stateProperty().addListener((o, a, b) -> {
             if (!b.isActive()) {

@@ -1,15 +1,20 @@
 package org.evojoint.gui.run;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Supplier;
 
 import javafx.beans.property.ReadOnlyBooleanProperty;
 import javafx.beans.property.ReadOnlyBooleanWrapper;
+import javafx.beans.property.ReadOnlyDoubleProperty;
+import javafx.beans.property.ReadOnlyDoubleWrapper;
 import javafx.beans.property.ReadOnlyIntegerProperty;
 import javafx.beans.property.ReadOnlyIntegerWrapper;
 import javafx.beans.property.ReadOnlyObjectProperty;
@@ -29,6 +34,8 @@ import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.common.UiThread;
+import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.workspace.ShownNet;
 
 /**
  * The run view's model: starts an evolution in a run directory on {@link Background}, lets it be paused,
@@ -40,7 +47,8 @@ import org.evojoint.gui.common.UiThread;
  * {@code can*} properties and still call the methods safely.
  *
  * <p>A run started here is a normal run directory: {@code evojoint resume DIR} continues a stopped one, and
- * pausing or stopping changes no result.
+ * pausing or stopping changes no result. A run directory written elsewhere (a CLI {@code evolve}, another window)
+ * is shown by {@link #open(Path)}, which follows it while it is incomplete ({@link RunState#FOLLOWING}).
  */
 public final class RunViewModel {
 
@@ -52,6 +60,7 @@ public final class RunViewModel {
     private final ReadOnlyBooleanWrapper canPause = new ReadOnlyBooleanWrapper(this, "canPause");
     private final ReadOnlyBooleanWrapper canResume = new ReadOnlyBooleanWrapper(this, "canResume");
     private final ReadOnlyBooleanWrapper canStop = new ReadOnlyBooleanWrapper(this, "canStop");
+    private final ReadOnlyBooleanWrapper canContinue = new ReadOnlyBooleanWrapper(this, "canContinue");
     private final ReadOnlyObjectWrapper<Path> directory = new ReadOnlyObjectWrapper<>(this, "directory");
     private final ReadOnlyIntegerWrapper generation = new ReadOnlyIntegerWrapper(this, "generation", -1);
     private final ReadOnlyIntegerWrapper generations = new ReadOnlyIntegerWrapper(this, "generations");
@@ -59,6 +68,11 @@ public final class RunViewModel {
     private final ReadOnlyIntegerWrapper individualsTotal = new ReadOnlyIntegerWrapper(this, "individualsTotal");
     private final ReadOnlyStringWrapper eta = new ReadOnlyStringWrapper(this, "eta", "");
     private final ReadOnlyStringWrapper error = new ReadOnlyStringWrapper(this, "error", "");
+    private final ReadOnlyDoubleWrapper progress = new ReadOnlyDoubleWrapper(this, "progress");
+    private final ReadOnlyStringWrapper progressText = new ReadOnlyStringWrapper(this, "progressText", "");
+    private final ReadOnlyObjectWrapper<RunConfig> config = new ReadOnlyObjectWrapper<>(this, "config");
+    private final ReadOnlyObjectWrapper<Generation> currentGeneration =
+            new ReadOnlyObjectWrapper<>(this, "currentGeneration");
     private final ObservableList<GenerationPoint> series = FXCollections.observableArrayList();
     private final ObservableList<MemberRow> members = FXCollections.observableArrayList();
     private final ObservableList<EpochPoint> trainingCurve = FXCollections.observableArrayList();
@@ -66,18 +80,36 @@ public final class RunViewModel {
     private final ObservableList<MemberRow> membersView = FXCollections.unmodifiableObservableList(members);
     private final ObservableList<EpochPoint> curveView = FXCollections.unmodifiableObservableList(trainingCurve);
 
+    private final Ticker ticker;
     private RunControl control; // UI thread: that of the current run
-    private int runId;          // UI thread: posts of an earlier run are ignored
+    private int runId;          // UI thread: posts of an earlier run (or of an earlier opened directory) are ignored
     private double sessionSeconds;
     private int sessionGenerations;
+    private Runnable unfollow = () -> { }; // UI thread: cancels the ticks of the followed directory
+    private boolean reading;               // UI thread: a read of the followed directory is under way
+    private boolean readFailed;            // UI thread: the error shown is that of the last read
 
-    /** A model that posts to {@code ui} and runs evolutions on {@code background}. */
+    /** How often a followed run directory is read again. */
+    public static final Duration FOLLOW_PERIOD = Duration.ofSeconds(1);
+
+    /** A model that posts to {@code ui}, runs evolutions on {@code background} and follows with a daemon ticker. */
     public RunViewModel(UiThread ui, Background background) {
-        if (ui == null || background == null) {
-            throw new IllegalArgumentException("a run view model needs a UI thread and a background executor");
+        this(ui, background, Ticker.daemon());
+    }
+
+    /** A model that reads a followed run directory again at each tick of {@code ticker}. */
+    public RunViewModel(UiThread ui, Background background, Ticker ticker) {
+        if (ui == null || background == null || ticker == null) {
+            throw new IllegalArgumentException("a run view model needs a UI thread, a background executor and a ticker");
         }
         this.ui = ui;
         this.background = background;
+        this.ticker = ticker;
+        generation.addListener(o -> updateProgress());
+        individualsDone.addListener(o -> updateProgress());
+        generations.addListener(o -> updateProgress());
+        series.addListener((javafx.beans.Observable o) -> updateProgress());
+        state.addListener(o -> updateProgress());
     }
 
     /**
@@ -116,26 +148,160 @@ public final class RunViewModel {
         if (!canStart.get()) {
             return false;
         }
+        if (state.get() == RunState.FOLLOWING) {
+            // taken here, so that a directory another process still writes keeps being followed, with the reason
+            EvolutionRun run;
+            try {
+                run = EvolutionRun.open(dir);
+            } catch (RuntimeException e) {
+                error.set(ErrorMessages.of(e));
+                readFailed = false;
+                return false;
+            }
+            launch(dir, threads, () -> run);
+            return true;
+        }
         launch(dir, threads, () -> EvolutionRun.open(dir));
         return true;
+    }
+
+    /**
+     * Shows the run directory {@code dir} (made by the CLI or by this application): its series, its last
+     * generation's table, its generation count. A complete run ends in {@link RunState#COMPLETED}; an incomplete
+     * one is followed ({@link RunState#FOLLOWING}): read again at every tick of the ticker, on the background,
+     * its new generations appended, until it completes or another run is started or opened. A directory that is
+     * not a run ends in {@link RunState#FAILED} with a one-line message. A followed run that no process writes
+     * can be continued here ({@link #continueRun}).
+     *
+     * @return false, changing nothing, when a run is active
+     * @throws IllegalArgumentException when {@code dir} is null
+     */
+    public boolean open(Path dir) {
+        if (dir == null) {
+            throw new IllegalArgumentException("opening a run needs its directory");
+        }
+        if (!canStart.get()) {
+            return false;
+        }
+        int id = ++runId;
+        clearShown(dir);
+        setState(RunState.FOLLOWING);
+        reading = true;
+        read(id, dir, true);
+        if (id == runId && state.get() == RunState.FOLLOWING) {
+            unfollow = ticker.every(FOLLOW_PERIOD, () -> ui.execute(() -> tick(id, dir)));
+        }
+        return true;
+    }
+
+    private void tick(int id, Path dir) {
+        if (id == runId && state.get() == RunState.FOLLOWING && !reading) {
+            reading = true;
+            read(id, dir, false);
+        }
+    }
+
+    /** Reads {@code dir} on the background and applies what it holds on the UI thread. */
+    private void read(int id, Path dir, boolean first) {
+        background.execute(() -> {
+            RunSnapshot snap;
+            try {
+                snap = RunSnapshot.read(dir);
+            } catch (RuntimeException | OutOfMemoryError e) {
+                String message = ErrorMessages.of(e);
+                ui.execute(() -> readFailed(id, first, message));
+                return;
+            }
+            ui.execute(() -> show(id, snap));
+        });
+    }
+
+    /** A first read that fails ends the view; a later one (a run restarted with --force, say) is shown and retried. */
+    private void readFailed(int id, boolean first, String message) {
+        if (id != runId || state.get() != RunState.FOLLOWING) {
+            return;
+        }
+        reading = false;
+        error.set(message);
+        readFailed = true;
+        if (first) {
+            stopFollowing();
+            setState(RunState.FAILED);
+        }
+    }
+
+    /** Appends what is new in {@code snap} (or replaces all, when the run was started anew in the directory). */
+    private void show(int id, RunSnapshot snap) {
+        if (id != runId || state.get() != RunState.FOLLOWING) {
+            return;
+        }
+        reading = false;
+        if (readFailed) {
+            error.set("");
+            readFailed = false;
+        }
+        config.set(snap.config());
+        generations.set(snap.config().evolution().generations());
+        individualsTotal.set(snap.config().evolution().population());
+        List<GenerationPoint> points = snap.points();
+        int n = series.size();
+        if (points.size() >= n && (n == 0 || points.get(n - 1).equals(series.get(n - 1)))) {
+            if (points.size() > n) {
+                series.addAll(points.subList(n, points.size()));
+            }
+        } else {
+            series.setAll(points);
+        }
+        if (snap.last() == null) {
+            currentGeneration.set(null);
+            members.clear();
+        } else if (currentGeneration.get() == null || currentGeneration.get().number() != snap.last().number()
+                || !members.equals(snap.rows())) {
+            currentGeneration.set(snap.last());
+            members.setAll(snap.rows());
+        }
+        generation.set(snap.completedGenerations() - 1);
+        individualsDone.set(snap.last() == null ? 0 : individualsTotal.get());
+        int left = generations.get() - snap.completedGenerations();
+        double perGeneration = snap.seconds().stream().mapToDouble(Double::doubleValue).average().orElse(0);
+        eta.set(snap.complete() || left <= 0 || snap.seconds().isEmpty() ? "" : etaText(left * perGeneration));
+        if (snap.complete()) {
+            stopFollowing();
+            setState(RunState.COMPLETED);
+        }
+    }
+
+    private void stopFollowing() {
+        unfollow.run();
+        unfollow = () -> { };
+        reading = false;
+    }
+
+    /** Empties what is shown, for a run about to be shown in {@code dir}. */
+    private void clearShown(Path dir) {
+        stopFollowing();
+        series.clear();
+        members.clear();
+        trainingCurve.clear();
+        currentGeneration.set(null);
+        config.set(null);
+        error.set("");
+        readFailed = false;
+        eta.set("");
+        generation.set(-1);
+        generations.set(0);
+        individualsDone.set(0);
+        individualsTotal.set(0);
+        directory.set(dir);
     }
 
     private void launch(Path dir, int threads, Supplier<EvolutionRun> opener) {
         int id = ++runId;
         RunControl c = new RunControl();
         control = c;
-        series.clear();
-        members.clear();
-        trainingCurve.clear();
-        error.set("");
-        eta.set("");
-        generation.set(-1);
-        generations.set(0);
-        individualsDone.set(0);
-        individualsTotal.set(0);
+        clearShown(dir);
         sessionSeconds = 0;
         sessionGenerations = 0;
-        directory.set(dir);
         setState(RunState.RUNNING);
         Listener listener = new Listener(id);
         background.execute(() -> evolve(id, opener, threads, c, listener));
@@ -156,12 +322,15 @@ public final class RunViewModel {
                 rows = MemberRow.of(saved.lastGeneration());
             }
             List<MemberRow> savedRows = rows;
+            RunConfig runConfig = run.config();
             listener.post(() -> {
+                config.set(runConfig);
                 generations.set(total);
                 individualsTotal.set(population);
                 series.setAll(points);
                 members.setAll(savedRows);
                 if (saved != null) {
+                    currentGeneration.set(saved.lastGeneration());
                     generation.set(saved.generation());
                 }
             });
@@ -226,17 +395,44 @@ public final class RunViewModel {
         canPause.set(s == RunState.RUNNING);
         canResume.set(s == RunState.PAUSING || s == RunState.PAUSED);
         canStop.set(s == RunState.RUNNING || s == RunState.PAUSING || s == RunState.PAUSED);
+        canContinue.set((s == RunState.FOLLOWING || s == RunState.STOPPED) && directory.get() != null);
         state.set(s);
     }
 
     /** The generation just completed: its chart point, its table, and the time left. */
     private void completed(Generation g, List<MemberRow> rows) {
         series.add(GenerationPoint.of(g.stats()));
+        currentGeneration.set(g);
         members.setAll(rows);
         sessionSeconds += g.stats().seconds();
         sessionGenerations++;
         int left = generations.get() - (g.number() + 1);
         eta.set(left <= 0 ? "" : etaText(left * sessionSeconds / sessionGenerations));
+    }
+
+    /**
+     * The fraction done and its words: while a run is active, the generation being evaluated counts by its
+     * individuals evaluated; otherwise only completed generations count.
+     */
+    private void updateProgress() {
+        int total = generations.get();
+        int completed = series.size();
+        if (total <= 0) {
+            progress.set(0);
+            progressText.set("");
+            return;
+        }
+        if (state.get().isActive() && generation.get() >= 0 && completed < total) {
+            int n = Math.max(1, individualsTotal.get());
+            int done = Math.min(individualsDone.get(), n);
+            int g = Math.max(generation.get(), completed);
+            progress.set(Math.min(1, (g + (double) done / n) / total));
+            progressText.set(String.format(Locale.ROOT, "generation %d of %d: %d of %d individuals trained", g + 1,
+                    total, done, n));
+        } else {
+            progress.set(Math.min(1, (double) completed / total));
+            progressText.set(String.format(Locale.ROOT, "%d of %d generations completed", completed, total));
+        }
     }
 
     /** "about 1 h 02 min left", "about 3 min 05 s left", "about 12 s left": a time left, to the second. */
@@ -352,6 +548,58 @@ public final class RunViewModel {
         }
     }
 
+    /**
+     * The member that {@code row} (one of {@link #getMembers()}) shows, with its run's genome layout; empty when
+     * the row is not of the current generation.
+     */
+    public Optional<ShownMember> shownMember(MemberRow row) {
+        Generation g = currentGeneration.get();
+        RunConfig c = config.get();
+        if (row == null || g == null || c == null || !members.contains(row)) {
+            return Optional.empty();
+        }
+        return Optional.of(MemberExport.member(c, g, row));
+    }
+
+    /**
+     * The network of {@code row}'s member as a net file, built as the run builds {@code best-net.json} (its
+     * provenance names the generation, the rank and the fitness); empty when the row is not of the current
+     * generation.
+     */
+    public Optional<ShownNet> shownNet(MemberRow row) {
+        Generation g = currentGeneration.get();
+        RunConfig c = config.get();
+        if (row == null || g == null || c == null || !members.contains(row)) {
+            return Optional.empty();
+        }
+        return Optional.of(MemberExport.net(c, g, row));
+    }
+
+    /**
+     * A directory for a new run of a configuration named {@code name} under {@code parent}: {@code parent/name},
+     * or {@code parent/name-2}, {@code -3}, ... the first that does not exist or is empty ({@code run} for an
+     * unnamed configuration).
+     */
+    public static Path suggestDirectory(Path parent, String name) {
+        String base = name == null || name.isBlank() ? "run" : name.strip().replaceAll("[^A-Za-z0-9._-]+", "-");
+        Path dir = parent.resolve(base);
+        for (int i = 2; !isFree(dir); i++) {
+            dir = parent.resolve(base + "-" + i);
+        }
+        return dir;
+    }
+
+    private static boolean isFree(Path dir) {
+        if (!Files.exists(dir)) {
+            return true;
+        }
+        try (var entries = Files.list(dir)) {
+            return Files.isDirectory(dir) && entries.findAny().isEmpty();
+        } catch (java.io.IOException e) {
+            return false;
+        }
+    }
+
     public ReadOnlyObjectProperty<RunState> stateProperty() {
         return state.getReadOnlyProperty();
     }
@@ -374,6 +622,31 @@ public final class RunViewModel {
 
     public ReadOnlyBooleanProperty canStopProperty() {
         return canStop.getReadOnlyProperty();
+    }
+
+    /** Whether {@link #continueRun} may continue {@link #directoryProperty()}: a run stopped here, or a followed one. */
+    public ReadOnlyBooleanProperty canContinueProperty() {
+        return canContinue.getReadOnlyProperty();
+    }
+
+    /** The configuration of the run shown; null before a run starts or is read. */
+    public ReadOnlyObjectProperty<RunConfig> configProperty() {
+        return config.getReadOnlyProperty();
+    }
+
+    /** The last completed generation with its members' genomes and networks; null before the first. */
+    public ReadOnlyObjectProperty<Generation> currentGenerationProperty() {
+        return currentGeneration.getReadOnlyProperty();
+    }
+
+    /** The fraction of the run done, 0 to 1. */
+    public ReadOnlyDoubleProperty progressProperty() {
+        return progress.getReadOnlyProperty();
+    }
+
+    /** The progress in words ("generation 3 of 5: 7 of 20 individuals trained"); empty before a run. */
+    public ReadOnlyStringProperty progressTextProperty() {
+        return progressText.getReadOnlyProperty();
     }
 
     /** The directory of the current (or last) run; null before the first. */
