@@ -10,10 +10,27 @@ final class TinyConfigs {
     }
 
     static RunConfig generations(int generations) {
-        return ConfigReader.parse("{\"name\": \"tiny-gui\","
+        return ConfigReader.parse(json(generations));
+    }
+
+    /** The configuration file of {@link #generations}. */
+    static String json(int generations) {
+        return json(generations, 60, 8);
+    }
+
+    /**
+     * A run whose generations last long enough (a second or so) for a view test to click Pause or Stop while one
+     * is being evaluated.
+     */
+    static String slowJson(int generations) {
+        return json(generations, 300, 4000);
+    }
+
+    private static String json(int generations, int train, int maxEpochs) {
+        return "{\"name\": \"tiny-gui\","
                 + " \"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
-                + " \"dataset\": {\"train\": 60, \"validation\": 30, \"test\": 30, \"seed\": 5},"
+                + " \"dataset\": {\"train\": " + train + ", \"validation\": 30, \"test\": 30, \"seed\": 5},"
                 + " \"evolution\": {\"maxHidden\": 3, \"population\": 4, \"generations\": " + generations
-                + ", \"seed\": 11}, \"training\": {\"maxEpochs\": 8}}");
+                + ", \"seed\": 11}, \"training\": {\"maxEpochs\": " + maxEpochs + "}}";
     }
 }

@@ -1,0 +1,48 @@
+package org.evojoint.gui.run;
+
+import java.math.BigDecimal;
+import java.math.MathContext;
+import java.util.Locale;
+
+/** How the run view writes numbers: four significant digits, and errors (which span decades) in scientific form. */
+final class NumberText {
+
+    private static final MathContext FOUR = new MathContext(4);
+
+    private NumberText() {
+    }
+
+    /** Four significant digits without an exponent for 0.001 to 1e6 ("0.8123", "12.35", "4"), else as {@link #scientific}. */
+    static String significant(double x) {
+        if (!Double.isFinite(x)) {
+            return Double.toString(x);
+        }
+        double a = Math.abs(x);
+        if (a != 0 && (a < 1e-3 || a >= 1e6)) {
+            return scientific(x);
+        }
+        return new BigDecimal(x).round(FOUR).stripTrailingZeros().toPlainString();
+    }
+
+    /** Four significant digits with an exponent: "1.234e-04". */
+    static String scientific(double x) {
+        if (!Double.isFinite(x)) {
+            return Double.toString(x);
+        }
+        return String.format(Locale.ROOT, "%.3e", x);
+    }
+
+    /** A decade's label: "10³", "10⁻²", "1" for 10⁰. */
+    static String decade(int k) {
+        if (k == 0) {
+            return "1";
+        }
+        StringBuilder b = new StringBuilder("10");
+        for (char c : Integer.toString(k).toCharArray()) {
+            b.append(c == '-' ? '\u207B' : SUPERSCRIPT_DIGITS.charAt(c - '0'));
+        }
+        return b.toString();
+    }
+
+    private static final String SUPERSCRIPT_DIGITS = "\u2070\u00B9\u00B2\u00B3\u2074\u2075\u2076\u2077\u2078\u2079";
+}
