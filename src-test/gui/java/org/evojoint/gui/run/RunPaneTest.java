@@ -100,6 +100,13 @@ class RunPaneTest {
                 .isEqualTo(vm.getSeries().get(1).bestFitness());
         assertThat(charts.errorChart().getData().get(0).getData().get(1).getYValue().doubleValue())
                 .isEqualTo(Math.log10(vm.getSeries().get(1).bestValidationMse()));
+        javafx.scene.chart.NumberAxis errorAxis = (javafx.scene.chart.NumberAxis) charts.errorChart().getYAxis();
+        for (GenerationPoint p : vm.getSeries()) { // whole decades around every point
+            assertThat(errorAxis.getLowerBound()).isLessThanOrEqualTo(Math.log10(p.bestValidationMse()));
+            assertThat(errorAxis.getUpperBound()).isGreaterThanOrEqualTo(Math.log10(p.bestValidationMse()));
+        }
+        assertThat(errorAxis.getLowerBound()).isEqualTo(Math.floor(errorAxis.getLowerBound()));
+        assertThat(errorAxis.getUpperBound()).isEqualTo(Math.floor(errorAxis.getUpperBound()));
         assertThat(table(robot).getItems()).hasSize(4);
         assertThat(workspace.memberProperty().get()).isNotNull();
         assertThat(workspace.memberProperty().get().rank()).isEqualTo(1);
@@ -111,33 +118,31 @@ class RunPaneTest {
                 .startsWith("completed: 2 of 2 generations completed");
     }
 
+    /** Ten generations of about a second each: time enough to click while one is being evaluated. */
     @Test
-    void pauseAndResumeFromTheButtons(FxRobot robot) throws Exception {
-        load(robot, TinyConfigs.slowJson(2));
+    void pauseResumeAndStopFromTheButtons(FxRobot robot) throws Exception {
+        load(robot, TinyConfigs.slowJson(10));
 
         robot.clickOn("#start");
         robot.clickOn("#pause");
         waitFor(RunState.PAUSED);
-        assertThat(vm.getSeries()).hasSize(1);
-        assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(1);
+        int paused = vm.getSeries().size();
+        assertThat(paused).isBetween(1, 9);
+        assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(paused);
         assertThat(robot.lookup("#resume").queryAs(Button.class).isDisabled()).isFalse();
+        assertThat(robot.lookup("#pause").queryAs(Button.class).isDisabled()).isTrue();
         assertThat(robot.lookup("#start").queryAs(Button.class).isDisabled()).isTrue();
 
         robot.clickOn("#resume");
-        waitFor(RunState.COMPLETED);
-        assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(2);
-    }
-
-    @Test
-    void stopFromTheButtonLeavesARunToContinue(FxRobot robot) throws Exception {
-        load(robot, TinyConfigs.slowJson(2));
-
-        robot.clickOn("#start");
+        WaitForAsyncUtils.waitFor(60, TimeUnit.SECONDS, () -> vm.getSeries().size() > paused);
         robot.clickOn("#stop");
         waitFor(RunState.STOPPED);
 
+        assertThat(vm.getSeries().size()).isBetween(paused + 1, 9);
+        assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(vm.getSeries().size());
         assertThat(robot.lookup("#continue").queryAs(Button.class).isDisabled()).isFalse();
         assertThat(robot.lookup("#stop").queryAs(Button.class).isDisabled()).isTrue();
+        assertThat(robot.lookup("#start").queryAs(Button.class).isDisabled()).isFalse();
     }
 
     @Test

@@ -252,13 +252,6 @@ class RunViewModelTest {
         assertThat(vm.getSeries()).hasSize(2);
     }
 
-    @Test
-    void etaTextIsRoundedToTheSecond() {
-        assertThat(RunViewModel.etaText(12.4)).isEqualTo("about 12 s left");
-        assertThat(RunViewModel.etaText(185)).isEqualTo("about 3 min 05 s left");
-        assertThat(RunViewModel.etaText(3725)).isEqualTo("about 1 h 02 min left");
-    }
-
     private static List<Integer> range(int n) {
         List<Integer> l = new ArrayList<>();
         for (int i = 0; i < n; i++) {

@@ -12,16 +12,22 @@ final class NumberText {
     private NumberText() {
     }
 
-    /** Four significant digits without an exponent for 0.001 to 1e6 ("0.8123", "12.35", "4"), else as {@link #scientific}. */
+    /**
+     * Four significant digits without an exponent for 0.001 to 1e6 ("0.8123", "0.8220", "12.35"), zero as "0", else
+     * as {@link #scientific}. Trailing zeros are kept, so that a column of them lines up.
+     */
     static String significant(double x) {
         if (!Double.isFinite(x)) {
             return Double.toString(x);
         }
         double a = Math.abs(x);
-        if (a != 0 && (a < 1e-3 || a >= 1e6)) {
+        if (a == 0) {
+            return "0";
+        }
+        if (a < 1e-3 || a >= 1e6) {
             return scientific(x);
         }
-        return new BigDecimal(x).round(FOUR).stripTrailingZeros().toPlainString();
+        return new BigDecimal(x).round(FOUR).toPlainString();
     }
 
     /** Four significant digits with an exponent: "1.234e-04". */

@@ -52,7 +52,7 @@ final class RunCharts {
     RunCharts(RunViewModel vm) {
         this.vm = vm;
         fitness = chart("fitness", "generation", "fitness", false);
-        error = chart("validation-error", "generation", "best validation MSE", true);
+        error = chart("validation-error", "generation", "MSE", true);
         hidden = chart("hidden", "generation", "hidden nodes", false);
         links = chart("links", "generation", "links", false);
         curve = chart("training-curve", "epoch", "training SSE", true);
@@ -138,6 +138,7 @@ final class RunCharts {
         c.setId(id);
         c.setAnimated(false);
         c.setCreateSymbols(false);
+        c.setHorizontalZeroLineVisible(!log); // log10 = 0 is the value 1, nothing special
         c.setMinSize(120, 100);
         c.setPrefSize(320, 200);
         return c;

@@ -202,7 +202,7 @@ public final class RunPane {
     private Path suggestion() {
         Path current = workspace.runDirectoryProperty().get();
         Path parent = current != null && current.getParent() != null ? current.getParent() : DEFAULT_PARENT;
-        return RunViewModel.suggestDirectory(parent, workspace.setup().nameProperty().get());
+        return RunDirectories.suggest(parent, workspace.setup().nameProperty().get());
     }
 
     private void showDirectory(Path p) {

@@ -1,11 +1,8 @@
 package org.evojoint.gui.run;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -80,17 +77,12 @@ public final class RunViewModel {
     private final ObservableList<MemberRow> membersView = FXCollections.unmodifiableObservableList(members);
     private final ObservableList<EpochPoint> curveView = FXCollections.unmodifiableObservableList(trainingCurve);
 
-    private final Ticker ticker;
+    private final RunFollower follower;
     private RunControl control; // UI thread: that of the current run
     private int runId;          // UI thread: posts of an earlier run (or of an earlier opened directory) are ignored
     private double sessionSeconds;
     private int sessionGenerations;
-    private Runnable unfollow = () -> { }; // UI thread: cancels the ticks of the followed directory
-    private boolean reading;               // UI thread: a read of the followed directory is under way
-    private boolean readFailed;            // UI thread: the error shown is that of the last read
-
-    /** How often a followed run directory is read again. */
-    public static final Duration FOLLOW_PERIOD = Duration.ofSeconds(1);
+    private boolean readFailed; // UI thread: the error shown is that of the last read of a followed directory
 
     /** A model that posts to {@code ui}, runs evolutions on {@code background} and follows with a daemon ticker. */
     public RunViewModel(UiThread ui, Background background) {
@@ -104,7 +96,7 @@ public final class RunViewModel {
         }
         this.ui = ui;
         this.background = background;
-        this.ticker = ticker;
+        this.follower = new RunFollower(ui, background, ticker);
         generation.addListener(o -> updateProgress());
         individualsDone.addListener(o -> updateProgress());
         generations.addListener(o -> updateProgress());
@@ -183,45 +175,15 @@ public final class RunViewModel {
         if (!canStart.get()) {
             return false;
         }
-        int id = ++runId;
+        ++runId; // posts of a run shown before are dropped
         clearShown(dir);
         setState(RunState.FOLLOWING);
-        reading = true;
-        read(id, dir, true);
-        if (id == runId && state.get() == RunState.FOLLOWING) {
-            unfollow = ticker.every(FOLLOW_PERIOD, () -> ui.execute(() -> tick(id, dir)));
-        }
+        follower.follow(dir, this::show, this::readFailed);
         return true;
     }
 
-    private void tick(int id, Path dir) {
-        if (id == runId && state.get() == RunState.FOLLOWING && !reading) {
-            reading = true;
-            read(id, dir, false);
-        }
-    }
-
-    /** Reads {@code dir} on the background and applies what it holds on the UI thread. */
-    private void read(int id, Path dir, boolean first) {
-        background.execute(() -> {
-            RunSnapshot snap;
-            try {
-                snap = RunSnapshot.read(dir);
-            } catch (RuntimeException | OutOfMemoryError e) {
-                String message = ErrorMessages.of(e);
-                ui.execute(() -> readFailed(id, first, message));
-                return;
-            }
-            ui.execute(() -> show(id, snap));
-        });
-    }
-
     /** A first read that fails ends the view; a later one (a run restarted with --force, say) is shown and retried. */
-    private void readFailed(int id, boolean first, String message) {
-        if (id != runId || state.get() != RunState.FOLLOWING) {
-            return;
-        }
-        reading = false;
+    private void readFailed(boolean first, String message) {
         error.set(message);
         readFailed = true;
         if (first) {
@@ -231,11 +193,7 @@ public final class RunViewModel {
     }
 
     /** Appends what is new in {@code snap} (or replaces all, when the run was started anew in the directory). */
-    private void show(int id, RunSnapshot snap) {
-        if (id != runId || state.get() != RunState.FOLLOWING) {
-            return;
-        }
-        reading = false;
+    private void show(RunSnapshot snap) {
         if (readFailed) {
             error.set("");
             readFailed = false;
@@ -264,7 +222,7 @@ public final class RunViewModel {
         individualsDone.set(snap.last() == null ? 0 : individualsTotal.get());
         int left = generations.get() - snap.completedGenerations();
         double perGeneration = snap.seconds().stream().mapToDouble(Double::doubleValue).average().orElse(0);
-        eta.set(snap.complete() || left <= 0 || snap.seconds().isEmpty() ? "" : etaText(left * perGeneration));
+        eta.set(snap.complete() || left <= 0 || snap.seconds().isEmpty() ? "" : RunProgress.eta(left * perGeneration));
         if (snap.complete()) {
             stopFollowing();
             setState(RunState.COMPLETED);
@@ -272,9 +230,7 @@ public final class RunViewModel {
     }
 
     private void stopFollowing() {
-        unfollow.run();
-        unfollow = () -> { };
-        reading = false;
+        follower.stop();
     }
 
     /** Empties what is shown, for a run about to be shown in {@code dir}. */
@@ -407,46 +363,14 @@ public final class RunViewModel {
         sessionSeconds += g.stats().seconds();
         sessionGenerations++;
         int left = generations.get() - (g.number() + 1);
-        eta.set(left <= 0 ? "" : etaText(left * sessionSeconds / sessionGenerations));
+        eta.set(left <= 0 ? "" : RunProgress.eta(left * sessionSeconds / sessionGenerations));
     }
 
-    /**
-     * The fraction done and its words: while a run is active, the generation being evaluated counts by its
-     * individuals evaluated; otherwise only completed generations count.
-     */
     private void updateProgress() {
-        int total = generations.get();
-        int completed = series.size();
-        if (total <= 0) {
-            progress.set(0);
-            progressText.set("");
-            return;
-        }
-        if (state.get().isActive() && generation.get() >= 0 && completed < total) {
-            int n = Math.max(1, individualsTotal.get());
-            int done = Math.min(individualsDone.get(), n);
-            int g = Math.max(generation.get(), completed);
-            progress.set(Math.min(1, (g + (double) done / n) / total));
-            progressText.set(String.format(Locale.ROOT, "generation %d of %d: %d of %d individuals trained", g + 1,
-                    total, done, n));
-        } else {
-            progress.set(Math.min(1, (double) completed / total));
-            progressText.set(String.format(Locale.ROOT, "%d of %d generations completed", completed, total));
-        }
-    }
-
-    /** "about 1 h 02 min left", "about 3 min 05 s left", "about 12 s left": a time left, to the second. */
-    static String etaText(double seconds) {
-        long s = Math.max(0, Math.round(seconds));
-        String t;
-        if (s >= 3600) {
-            t = String.format(Locale.ROOT, "%d h %02d min", s / 3600, s % 3600 / 60);
-        } else if (s >= 60) {
-            t = String.format(Locale.ROOT, "%d min %02d s", s / 60, s % 60);
-        } else {
-            t = s + " s";
-        }
-        return "about " + t + " left";
+        RunProgress p = RunProgress.of(state.get().isActive(), generation.get(), series.size(), generations.get(),
+                individualsDone.get(), individualsTotal.get());
+        progress.set(p.fraction());
+        progressText.set(p.words());
     }
 
     /**
@@ -573,31 +497,6 @@ public final class RunViewModel {
             return Optional.empty();
         }
         return Optional.of(MemberExport.net(c, g, row));
-    }
-
-    /**
-     * A directory for a new run of a configuration named {@code name} under {@code parent}: {@code parent/name},
-     * or {@code parent/name-2}, {@code -3}, ... the first that does not exist or is empty ({@code run} for an
-     * unnamed configuration).
-     */
-    public static Path suggestDirectory(Path parent, String name) {
-        String base = name == null || name.isBlank() ? "run" : name.strip().replaceAll("[^A-Za-z0-9._-]+", "-");
-        Path dir = parent.resolve(base);
-        for (int i = 2; !isFree(dir); i++) {
-            dir = parent.resolve(base + "-" + i);
-        }
-        return dir;
-    }
-
-    private static boolean isFree(Path dir) {
-        if (!Files.exists(dir)) {
-            return true;
-        }
-        try (var entries = Files.list(dir)) {
-            return Files.isDirectory(dir) && entries.findAny().isEmpty();
-        } catch (java.io.IOException e) {
-            return false;
-        }
     }
 
     public ReadOnlyObjectProperty<RunState> stateProperty() {
