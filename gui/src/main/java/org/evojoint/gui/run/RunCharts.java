@@ -17,7 +17,7 @@ import javafx.scene.layout.RowConstraints;
 import javafx.util.StringConverter;
 
 /**
- * The run view's charts, fed by a {@link RunViewModel}: per generation the best and mean fitness, the best
+ * The run view's charts, fed by a {@link RunViewModel}'s lists: per generation the best and mean fitness, the best
  * validation MSE (log scale), the hidden nodes and the links of the best and of the mean; and the training SSE per
  * epoch of the individual being trained (log scale). Symbols and animation are off, generation points are appended
  * rather than redrawn, and the training curve is thinned to at most {@value #MAX_CURVE_POINTS} points, so that long
@@ -27,7 +27,8 @@ final class RunCharts {
 
     static final int MAX_CURVE_POINTS = 400;
 
-    private final RunViewModel vm;
+    private final ObservableList<GenerationPoint> generations;
+    private final ObservableList<EpochPoint> epochs;
     private final GridPane grid = new GridPane();
     private final LineChart<Number, Number> fitness;
     private final LineChart<Number, Number> error;
@@ -49,8 +50,10 @@ final class RunCharts {
     private record Plot(XYChart.Series<Number, Number> series, ToDoubleFunction<GenerationPoint> value) {
     }
 
-    RunCharts(RunViewModel vm) {
-        this.vm = vm;
+    /** Charts of {@code generations} (one point each, in order) and of the training curve {@code epochs}. */
+    RunCharts(ObservableList<GenerationPoint> generations, ObservableList<EpochPoint> epochs) {
+        this.generations = generations;
+        this.epochs = epochs;
         fitness = chart("fitness", "generation", "fitness", false);
         error = chart("validation-error", "generation", "MSE", true);
         hidden = chart("hidden", "generation", "hidden nodes", false);
@@ -73,8 +76,8 @@ final class RunCharts {
         curveSeries.setName("training SSE");
         curve.getData().add(curveSeries);
         layout();
-        vm.getSeries().addListener((ListChangeListener<GenerationPoint>) this::generationsChanged);
-        vm.getTrainingCurve().addListener((ListChangeListener<EpochPoint>) this::curveChanged);
+        generations.addListener((ListChangeListener<GenerationPoint>) this::generationsChanged);
+        epochs.addListener((ListChangeListener<EpochPoint>) this::curveChanged);
         redrawGenerations();
         redrawCurve();
     }
@@ -173,10 +176,10 @@ final class RunCharts {
         while (c.next()) {
             removed |= c.wasRemoved() || c.wasPermutated() || c.wasUpdated();
         }
-        if (removed || vm.getSeries().size() < shownGenerations) {
+        if (removed || generations.size() < shownGenerations) {
             redrawGenerations();
         } else {
-            append(vm.getSeries().subList(shownGenerations, vm.getSeries().size()));
+            append(generations.subList(shownGenerations, generations.size()));
         }
     }
 
@@ -185,7 +188,7 @@ final class RunCharts {
         shownGenerations = 0;
         errorMin = Double.POSITIVE_INFINITY;
         errorMax = Double.NEGATIVE_INFINITY;
-        append(vm.getSeries());
+        append(generations);
     }
 
     private void append(List<? extends GenerationPoint> points) {
@@ -227,7 +230,7 @@ final class RunCharts {
         curveStride = 1;
         curveMin = Double.POSITIVE_INFINITY;
         curveMax = Double.NEGATIVE_INFINITY;
-        appendCurve(vm.getTrainingCurve());
+        appendCurve(epochs);
     }
 
     private void appendCurve(List<? extends EpochPoint> points) {

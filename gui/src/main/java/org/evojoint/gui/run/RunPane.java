@@ -4,6 +4,7 @@ import java.io.File;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.util.Locale;
+import java.util.Objects;
 
 import javafx.beans.binding.Bindings;
 import javafx.beans.property.ObjectProperty;
@@ -26,6 +27,7 @@ import javafx.scene.layout.HBox;
 import javafx.scene.layout.Priority;
 import javafx.scene.layout.VBox;
 import javafx.stage.DirectoryChooser;
+import javafx.util.StringConverter;
 
 import org.evojoint.gui.workspace.Workspace;
 
@@ -53,7 +55,7 @@ public final class RunPane {
         this.workspace = workspace;
         this.vm = workspace.run();
         this.threads = workspace.threadsProperty().asObject();
-        charts = new RunCharts(vm);
+        charts = new RunCharts(vm.getSeries(), vm.getTrainingCurve());
         population = new PopulationTable(workspace);
         root.getStylesheets().add(RunPane.class.getResource("run.css").toExternalForm());
         root.getStyleClass().add("run-pane");
@@ -106,8 +108,24 @@ public final class RunPane {
 
         Spinner<Integer> spinner = new Spinner<>();
         spinner.setId("threads");
-        spinner.setValueFactory(new SpinnerValueFactory.IntegerSpinnerValueFactory(1,
-                Math.max(64, workspace.threadsProperty().get()), workspace.threadsProperty().get()));
+        SpinnerValueFactory.IntegerSpinnerValueFactory counts = new SpinnerValueFactory.IntegerSpinnerValueFactory(1,
+                Math.max(64, workspace.threadsProperty().get()), workspace.threadsProperty().get());
+        counts.setConverter(new StringConverter<>() { // a typed non-number keeps the count instead of throwing
+            @Override
+            public String toString(Integer n) {
+                return n == null ? "" : n.toString();
+            }
+
+            @Override
+            public Integer fromString(String s) {
+                try {
+                    return Integer.valueOf(s.strip());
+                } catch (NumberFormatException e) {
+                    return counts.getValue();
+                }
+            }
+        });
+        spinner.setValueFactory(counts);
         spinner.getValueFactory().valueProperty().bindBidirectional(threads);
         spinner.setEditable(true);
         spinner.setPrefWidth(72);
@@ -205,23 +223,31 @@ public final class RunPane {
         return RunDirectories.suggest(parent, workspace.setup().nameProperty().get());
     }
 
+    /** The field changes only when it names another directory, so that typing (a blank, say) is not undone. */
     private void showDirectory(Path p) {
-        String text = p == null ? "" : p.toString();
-        if (!directoryField.getText().equals(text)) {
-            directoryField.setText(text);
+        if (!Objects.equals(typed(directoryField.getText()), p)) {
+            directoryField.setText(p == null ? "" : p.toString());
         }
     }
 
     private void directoryTyped(String text) {
         Path p;
         try {
-            p = text.isBlank() ? null : Path.of(text.strip());
+            p = typed(text);
         } catch (InvalidPathException e) {
             message.setText("not a directory name: " + text.strip());
             return;
         }
-        if (p == null ? workspace.runDirectoryProperty().get() != null : !p.equals(workspace.runDirectoryProperty().get())) {
+        if (!Objects.equals(p, workspace.runDirectoryProperty().get())) {
             workspace.runDirectoryProperty().set(p);
+        }
+    }
+
+    private static Path typed(String text) {
+        try {
+            return text == null || text.isBlank() ? null : Path.of(text.strip());
+        } catch (InvalidPathException e) {
+            return null;
         }
     }
 
