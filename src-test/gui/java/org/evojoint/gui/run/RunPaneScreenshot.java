@@ -21,23 +21,22 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
-import org.junit.jupiter.api.io.TempDir;
 import org.testfx.api.FxRobot;
 import org.testfx.framework.junit5.ApplicationExtension;
 import org.testfx.framework.junit5.Start;
 import org.testfx.util.WaitForAsyncUtils;
 
 /**
- * Not a check but a picture: with {@code -Devojoint.screenshots=DIR}, runs samples/regular-cone-20.json cut to 5
- * generations in the run view and saves it as DIR/run-view.png (minutes of CPU); skipped otherwise.
+ * Not a check but a picture: runs samples/regular-cone-20.json cut to 5 generations in the run view and saves the
+ * view as DIR/run-view.png while generation 3 is being evaluated (a minute or two of CPU). Its name is outside
+ * surefire's default includes, so the suite never runs it; run it with
+ * {@code mvn -B -q -ntp -pl gui -am verify -Dtest=RunPaneScreenshot -Dsurefire.failIfNoSpecifiedTests=false
+ * -Devojoint.screenshots=$PWD/docs/images}. Without the property it is skipped.
  */
 @ExtendWith(ApplicationExtension.class)
 class RunPaneScreenshot {
 
     private static final String PROPERTY = "evojoint.screenshots";
-
-    @TempDir
-    static Path tmp;
 
     private Workspace workspace;
     private Stage stage;
@@ -62,15 +61,20 @@ class RunPaneScreenshot {
         robot.interact(() -> {
             assertThat(workspace.setup().load(sample)).isTrue();
             workspace.setup().generationsProperty().set(5);
-            workspace.runDirectoryProperty().set(tmp.resolve("regular-cone-20"));
+            workspace.runDirectoryProperty().set(RunDirectories.suggest(Path.of("target", "screenshot-runs"),
+                    "regular-cone-20"));
             assertThat(workspace.startRun()).isTrue();
         });
-        WaitForAsyncUtils.waitFor(30, TimeUnit.MINUTES, () -> workspace.run().getState() == RunState.COMPLETED);
+        RunViewModel vm = workspace.run();
+        WaitForAsyncUtils.waitFor(30, TimeUnit.MINUTES, () -> vm.getSeries().size() == 3
+                && vm.individualsDoneProperty().get() >= vm.individualsTotalProperty().get() / 2);
         WaitForAsyncUtils.waitForFxEvents();
         Path out = Files.createDirectories(Path.of(System.getProperty(PROPERTY))).resolve("run-view.png");
         WritableImage[] shot = new WritableImage[1];
         robot.interact(() -> shot[0] = stage.getScene().getRoot().snapshot(null, null));
         ImageIO.write(toAwt(shot[0]), "png", out.toFile());
+        robot.interact(vm::stop);
+        WaitForAsyncUtils.waitFor(5, TimeUnit.MINUTES, () -> !vm.getState().isActive());
     }
 
     private static BufferedImage toAwt(WritableImage image) {

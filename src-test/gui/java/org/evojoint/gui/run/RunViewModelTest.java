@@ -148,10 +148,18 @@ class RunViewModelTest {
             }
         });
 
+        List<Boolean> memberShown = new ArrayList<>();
+        vm.getMembers().addListener((ListChangeListener<MemberRow>) ch -> {
+            if (memberShown.isEmpty() && !vm.getMembers().isEmpty()) { // the checkpoint's rows, as a view sees them
+                memberShown.add(vm.shownMember(vm.getMembers().get(0)).isPresent());
+            }
+        });
+
         assertThat(vm.continueRun(dir, 2)).isTrue();
 
         assertThat(vm.getState()).isEqualTo(RunState.COMPLETED);
         assertThat(firstShown).containsExactly(1); // the checkpoint's generation, before the run continues
+        assertThat(memberShown).containsExactly(true);
         assertThat(vm.getSeries()).isEqualTo(plain.getSeries());
         assertThat(vm.getMembers()).isEqualTo(plain.getMembers());
         assertThat(Files.exists(dir.resolve(EvolutionRun.BEST_NET))).isTrue();

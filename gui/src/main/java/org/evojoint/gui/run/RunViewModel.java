@@ -128,9 +128,11 @@ public final class RunViewModel {
      * Continues the run in {@code dir} (one stopped here or by the CLI, or interrupted) from its last
      * checkpoint, as {@code evojoint resume DIR} does: the series and the table first show the generations the
      * checkpoint holds. A directory that is not a run, or that another run is writing, ends in
-     * {@link RunState#FAILED} with the CLI's message.
+     * {@link RunState#FAILED} with the CLI's message; but a directory being {@link #open followed} that another
+     * process is writing keeps being followed, with that message in {@link #errorProperty()}, and false is
+     * returned.
      *
-     * @return false, changing nothing, when a run is active
+     * @return false when a run is active (changing nothing) or a followed run is written elsewhere
      * @throws IllegalArgumentException when {@code threads < 1} or {@code dir} is null
      */
     public boolean continueRun(Path dir, int threads) {
@@ -284,11 +286,11 @@ public final class RunViewModel {
                 generations.set(total);
                 individualsTotal.set(population);
                 series.setAll(points);
-                members.setAll(savedRows);
-                if (saved != null) {
+                if (saved != null) { // first: a view showing the table's first row asks for its generation
                     currentGeneration.set(saved.lastGeneration());
                     generation.set(saved.generation());
                 }
+                members.setAll(savedRows);
             });
             EvolutionResult result = run.run(threads, listener, c);
             end = result.completed() ? RunState.COMPLETED : RunState.STOPPED;
