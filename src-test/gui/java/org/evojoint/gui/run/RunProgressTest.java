@@ -31,6 +31,14 @@ class RunProgressTest {
     }
 
     @Test
+    void theTimeLeftShrinksWithTheGenerationInProgress() {
+        assertThat(RunProgress.secondsLeft(5, 2, 2, 0, 20, 10)).isEqualTo(30);
+        assertThat(RunProgress.secondsLeft(5, 2, 2, 5, 20, 10)).isEqualTo(27.5);
+        assertThat(RunProgress.secondsLeft(5, 2, 1, 20, 20, 10)).isEqualTo(30); // generation 1 just completed
+        assertThat(RunProgress.secondsLeft(5, 5, 4, 20, 20, 10)).isZero();
+    }
+
+    @Test
     void etaIsRoundedToTheSecond() {
         assertThat(RunProgress.eta(12.4)).isEqualTo("about 12 s left");
         assertThat(RunProgress.eta(185)).isEqualTo("about 3 min 05 s left");

@@ -36,6 +36,12 @@ class RunViewModelTest {
         RunConfig config = TinyConfigs.generations(2);
         List<RunState> states = new ArrayList<>();
         vm.stateProperty().addListener((o, a, b) -> states.add(b));
+        List<String> etasInGeneration1 = new ArrayList<>();
+        vm.individualsDoneProperty().addListener((o, a, b) -> {
+            if (vm.generationProperty().get() == 1 && b.intValue() > 0) {
+                etasInGeneration1.add(vm.etaProperty().get());
+            }
+        });
 
         assertThat(vm.start(config, tmp.resolve("run"), 1)).isTrue();
 
@@ -58,6 +64,7 @@ class RunViewModelTest {
         assertThat(vm.generationProperty().get()).isEqualTo(1);
         assertThat(vm.individualsTotalProperty().get()).isEqualTo(4);
         assertThat(vm.etaProperty().get()).isEmpty();
+        assertThat(etasInGeneration1).hasSize(4).allMatch(e -> e.startsWith("about ") && e.endsWith(" left"));
         assertThat(vm.canStartProperty().get()).isTrue();
         assertThat(vm.canStopProperty().get()).isFalse();
 

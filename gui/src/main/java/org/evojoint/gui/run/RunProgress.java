@@ -33,6 +33,20 @@ record RunProgress(double fraction, String words) {
                 String.format(Locale.ROOT, "%d of %d generations completed", completed, total));
     }
 
+    /**
+     * The seconds left of a run of {@code total} generations with {@code completed} done, at
+     * {@code secondsPerGeneration} each: the generations not started, and the part of generation
+     * {@code evaluating} (0-based) that its {@code done} of {@code population} individuals evaluated leave.
+     */
+    static double secondsLeft(int total, int completed, int evaluating, int done, int population,
+                              double secondsPerGeneration) {
+        double left = total - completed;
+        if (evaluating == completed && population > 0) { // the generation after the completed ones is under way
+            left -= Math.min(done, population) / (double) population;
+        }
+        return Math.max(0, left) * secondsPerGeneration;
+    }
+
     /** "about 1 h 02 min left", "about 3 min 05 s left", "about 12 s left": a time left, to the second. */
     static String eta(double seconds) {
         long s = Math.max(0, Math.round(seconds));

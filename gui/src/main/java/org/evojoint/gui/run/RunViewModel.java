@@ -364,8 +364,17 @@ public final class RunViewModel {
         members.setAll(rows);
         sessionSeconds += g.stats().seconds();
         sessionGenerations++;
-        int left = generations.get() - (g.number() + 1);
-        eta.set(left <= 0 ? "" : RunProgress.eta(left * sessionSeconds / sessionGenerations));
+        refreshEta();
+    }
+
+    /** The time left, from this session's mean generation time; it shrinks as the generation in progress does. */
+    private void refreshEta() {
+        if (sessionGenerations == 0) {
+            return; // nothing measured yet
+        }
+        double left = RunProgress.secondsLeft(generations.get(), series.size(), generation.get(),
+                individualsDone.get(), individualsTotal.get(), sessionSeconds / sessionGenerations);
+        eta.set(left <= 0 ? "" : RunProgress.eta(left));
     }
 
     private void updateProgress() {
@@ -416,6 +425,7 @@ public final class RunViewModel {
             post(() -> { // posts from several workers may arrive out of order
                 if (generation.get() == g && done > individualsDone.get()) {
                     individualsDone.set(done);
+                    refreshEta();
                 }
                 individualsTotal.set(total);
             });
