@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Comparator;
 import java.util.List;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -20,6 +21,7 @@ import javafx.scene.control.TableView;
 import javafx.stage.Stage;
 
 import org.evojoint.evolution.EvolutionListener;
+import org.evojoint.evolution.RunControl;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.workspace.Workspace;
@@ -197,5 +199,35 @@ class RunPaneTest {
         List<Double> best = vm.getSeries().stream().map(GenerationPoint::bestFitness).toList();
         assertThat(pane.charts().fitnessChart().getData().get(0).getData()).extracting(d -> d.getYValue().doubleValue())
                 .isEqualTo(best);
+    }
+
+    @Test
+    void aRunTheCliIsWritingIsFollowedToItsEnd(FxRobot robot) throws Exception {
+        Path dir = tmp.resolve("live-" + RUNS.incrementAndGet());
+        RunControl control = new RunControl();
+        control.pause(); // after generation 0, until the view has shown it
+        EvolutionRun run = EvolutionRun.create(TinyConfigs.generations(4), dir, false);
+        CompletableFuture<Void> cli = CompletableFuture.runAsync(() -> {
+            try (run) {
+                run.run(1, EvolutionListener.NONE, control);
+            } catch (InterruptedException e) {
+                throw new IllegalStateException(e);
+            }
+        });
+
+        robot.interact(() -> vm.open(dir));
+        WaitForAsyncUtils.waitFor(60, TimeUnit.SECONDS, () -> vm.getSeries().size() == 1);
+        WaitForAsyncUtils.waitForFxEvents();
+        assertThat(vm.getState()).isEqualTo(RunState.FOLLOWING);
+        assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(1);
+        assertThat(robot.lookup("#run-progress-text").queryLabeled().getText())
+                .startsWith("following: 1 of 4 generations completed");
+        control.resume();
+        waitFor(RunState.COMPLETED); // read again every second by the application's ticker
+        cli.get(60, TimeUnit.SECONDS);
+
+        assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(4);
+        assertThat(table(robot).getItems()).hasSize(4);
+        assertThat(workspace.memberProperty().get().generation()).isEqualTo(3);
     }
 }
