@@ -210,16 +210,20 @@ class RunFollowingTest {
         assertThat(net.net().provenance().get("generation").asInt()).isEqualTo(1);
         assertThat(net.net().provenance().get("fitness").asDouble()).isEqualTo(third.fitness());
 
-        // the fittest of the last generation is the run's best when the last generation found it
-        NetFile written = NetFile.read(tmp.resolve("run").resolve(EvolutionRun.BEST_NET));
-        NetFile shown = vm.shownNet(best).orElseThrow().net();
+        // a one-generation run's fittest is the run's best: its net is the one the run wrote, bit for bit
+        RunViewModel single = model();
+        single.start(TinyConfigs.generations(1), tmp.resolve("single"), 1);
+        NetFile written = NetFile.read(tmp.resolve("single").resolve(EvolutionRun.BEST_NET));
+        NetFile shown = single.shownNet(single.getMembers().get(0)).orElseThrow().net();
+        assertThat(shown.network()).isEqualTo(written.network());
         assertThat(shown.target()).isEqualTo(written.target());
         assertThat(shown.inputMode()).isEqualTo(written.inputMode());
         assertThat(shown.limbAxis()).isEqualTo(written.limbAxis());
         assertThat(shown.constraint()).isEqualTo(written.constraint());
-        if (best.fitness() == written.provenance().get("fitness").asDouble()) {
-            assertThat(shown.network().topology()).isEqualTo(written.network().topology());
-        }
+        assertThat(shown.provenance().get("config").toString())
+                .isEqualTo(written.provenance().get("config").toString());
+        assertThat(shown.provenance().get("fitness").asDouble())
+                .isEqualTo(written.provenance().get("fitness").asDouble());
         assertThat(vm.shownMember(new MemberRow(1, 0, 0, 0, 0, 0, 0, 0))).isEmpty(); // not a row of the table
     }
 }

@@ -92,7 +92,8 @@ public final class RunViewModel {
     /** A model that reads a followed run directory again at each tick of {@code ticker}. */
     public RunViewModel(UiThread ui, Background background, Ticker ticker) {
         if (ui == null || background == null || ticker == null) {
-            throw new IllegalArgumentException("a run view model needs a UI thread, a background executor and a ticker");
+            throw new IllegalArgumentException(
+                    "a run view model needs a UI thread, a background executor and a ticker");
         }
         this.ui = ui;
         this.background = background;
@@ -535,7 +536,7 @@ public final class RunViewModel {
         return canStop.getReadOnlyProperty();
     }
 
-    /** Whether {@link #continueRun} may continue {@link #directoryProperty()}: a run stopped here, or a followed one. */
+    /** Whether {@link #continueRun} may continue {@link #directoryProperty()}: a run stopped here or a followed one. */
     public ReadOnlyBooleanProperty canContinueProperty() {
         return canContinue.getReadOnlyProperty();
     }
