@@ -5,7 +5,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.CancellationException;
-import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Supplier;
 
 import javafx.beans.property.ReadOnlyBooleanProperty;
@@ -386,19 +385,13 @@ public final class RunViewModel {
     }
 
     /**
-     * The engine's calls, from its thread and the workers', turned into posts to the UI thread. Epochs are
-     * buffered and posted in batches, at most one post pending at a time, so that fast trainings do not flood the
-     * UI thread.
+     * The engine's calls, from its thread and the workers', turned into posts to the UI thread; epochs go through
+     * a {@link CurveBuffer}, in batches.
      */
     private final class Listener implements EvolutionListener {
 
         private final int id;
-        private final Object curveLock = new Object();
-        private final List<EpochPoint> pending = new ArrayList<>(); // guarded by curveLock
-        private boolean restart;                                    // guarded by curveLock
-        private int followedGeneration = -1;                        // guarded by curveLock
-        private int followedIndex = -1;                             // guarded by curveLock
-        private final AtomicBoolean drainPosted = new AtomicBoolean();
+        private final CurveBuffer curve = new CurveBuffer();
 
         Listener(int id) {
             this.id = id;
@@ -432,40 +425,19 @@ public final class RunViewModel {
             });
         }
 
-        /** The curve follows the individual whose training started last (epoch 0); the others' epochs are dropped. */
         @Override
         public void trainingEpoch(int g, int index, int epoch, double sse) {
-            synchronized (curveLock) {
-                if (epoch == 0) {
-                    followedGeneration = g;
-                    followedIndex = index;
-                    pending.clear();
-                    restart = true;
-                }
-                if (g != followedGeneration || index != followedIndex) {
-                    return;
-                }
-                pending.add(new EpochPoint(epoch, sse));
-            }
-            if (!drainPosted.getAndSet(true)) {
+            if (curve.add(g, index, epoch, sse)) {
                 post(this::drainCurve);
             }
         }
 
         private void drainCurve() {
-            drainPosted.set(false);
-            List<EpochPoint> points;
-            boolean fresh;
-            synchronized (curveLock) {
-                points = List.copyOf(pending);
-                pending.clear();
-                fresh = restart;
-                restart = false;
-            }
-            if (fresh) {
-                trainingCurve.setAll(points);
+            CurveBuffer.Batch b = curve.take();
+            if (b.fresh()) {
+                trainingCurve.setAll(b.points());
             } else {
-                trainingCurve.addAll(points);
+                trainingCurve.addAll(b.points());
             }
         }
 
