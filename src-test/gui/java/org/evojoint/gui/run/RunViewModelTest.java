@@ -17,7 +17,6 @@ import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
-import org.evojoint.gui.common.UiThread;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -28,7 +27,7 @@ class RunViewModelTest {
     Path tmp;
 
     private static RunViewModel inline() {
-        return new RunViewModel(UiThread.sameThread(), Background.inline());
+        return new RunViewModel(new SerialUi(), Background.inline());
     }
 
     @Test
@@ -37,6 +36,12 @@ class RunViewModelTest {
         RunConfig config = TinyConfigs.generations(2);
         List<RunState> states = new ArrayList<>();
         vm.stateProperty().addListener((o, a, b) -> states.add(b));
+        List<String> etasInGeneration1 = new ArrayList<>();
+        vm.individualsDoneProperty().addListener((o, a, b) -> {
+            if (vm.generationProperty().get() == 1 && b.intValue() > 0) {
+                etasInGeneration1.add(vm.etaProperty().get());
+            }
+        });
 
         assertThat(vm.start(config, tmp.resolve("run"), 1)).isTrue();
 
@@ -59,6 +64,7 @@ class RunViewModelTest {
         assertThat(vm.generationProperty().get()).isEqualTo(1);
         assertThat(vm.individualsTotalProperty().get()).isEqualTo(4);
         assertThat(vm.etaProperty().get()).isEmpty();
+        assertThat(etasInGeneration1).hasSize(4).allMatch(e -> e.startsWith("about ") && e.endsWith(" left"));
         assertThat(vm.canStartProperty().get()).isTrue();
         assertThat(vm.canStopProperty().get()).isFalse();
 
@@ -149,10 +155,18 @@ class RunViewModelTest {
             }
         });
 
+        List<Boolean> memberShown = new ArrayList<>();
+        vm.getMembers().addListener((ListChangeListener<MemberRow>) ch -> {
+            if (memberShown.isEmpty() && !vm.getMembers().isEmpty()) { // the checkpoint's rows, as a view sees them
+                memberShown.add(vm.shownMember(vm.getMembers().get(0)).isPresent());
+            }
+        });
+
         assertThat(vm.continueRun(dir, 2)).isTrue();
 
         assertThat(vm.getState()).isEqualTo(RunState.COMPLETED);
         assertThat(firstShown).containsExactly(1); // the checkpoint's generation, before the run continues
+        assertThat(memberShown).containsExactly(true);
         assertThat(vm.getSeries()).isEqualTo(plain.getSeries());
         assertThat(vm.getMembers()).isEqualTo(plain.getMembers());
         assertThat(Files.exists(dir.resolve(EvolutionRun.BEST_NET))).isTrue();
@@ -240,7 +254,7 @@ class RunViewModelTest {
 
     @Test
     void aRunOnARealBackgroundCompletes() throws Exception {
-        RunViewModel vm = new RunViewModel(UiThread.sameThread(), Background.daemonPool());
+        RunViewModel vm = new RunViewModel(new SerialUi(), Background.daemonPool());
         CountDownLatch done = new CountDownLatch(1);
         vm.stateProperty().addListener((o, a, b) -> {
             if (!b.isActive()) {
@@ -251,13 +265,6 @@ class RunViewModelTest {
         assertThat(done.await(60, TimeUnit.SECONDS)).isTrue();
         assertThat(vm.getState()).isEqualTo(RunState.COMPLETED);
         assertThat(vm.getSeries()).hasSize(2);
-    }
-
-    @Test
-    void etaTextIsRoundedToTheSecond() {
-        assertThat(RunViewModel.etaText(12.4)).isEqualTo("about 12 s left");
-        assertThat(RunViewModel.etaText(185)).isEqualTo("about 3 min 05 s left");
-        assertThat(RunViewModel.etaText(3725)).isEqualTo("about 1 h 02 min left");
     }
 
     private static List<Integer> range(int n) {

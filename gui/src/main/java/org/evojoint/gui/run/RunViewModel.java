@@ -3,13 +3,14 @@ package org.evojoint.gui.run;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
+import java.util.Optional;
 import java.util.concurrent.CancellationException;
-import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Supplier;
 
 import javafx.beans.property.ReadOnlyBooleanProperty;
 import javafx.beans.property.ReadOnlyBooleanWrapper;
+import javafx.beans.property.ReadOnlyDoubleProperty;
+import javafx.beans.property.ReadOnlyDoubleWrapper;
 import javafx.beans.property.ReadOnlyIntegerProperty;
 import javafx.beans.property.ReadOnlyIntegerWrapper;
 import javafx.beans.property.ReadOnlyObjectProperty;
@@ -29,6 +30,8 @@ import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.common.UiThread;
+import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.workspace.ShownNet;
 
 /**
  * The run view's model: starts an evolution in a run directory on {@link Background}, lets it be paused,
@@ -40,7 +43,8 @@ import org.evojoint.gui.common.UiThread;
  * {@code can*} properties and still call the methods safely.
  *
  * <p>A run started here is a normal run directory: {@code evojoint resume DIR} continues a stopped one, and
- * pausing or stopping changes no result.
+ * pausing or stopping changes no result. A run directory written elsewhere (a CLI {@code evolve}, another window)
+ * is shown by {@link #open(Path)}, which follows it while it is incomplete ({@link RunState#FOLLOWING}).
  */
 public final class RunViewModel {
 
@@ -52,6 +56,7 @@ public final class RunViewModel {
     private final ReadOnlyBooleanWrapper canPause = new ReadOnlyBooleanWrapper(this, "canPause");
     private final ReadOnlyBooleanWrapper canResume = new ReadOnlyBooleanWrapper(this, "canResume");
     private final ReadOnlyBooleanWrapper canStop = new ReadOnlyBooleanWrapper(this, "canStop");
+    private final ReadOnlyBooleanWrapper canContinue = new ReadOnlyBooleanWrapper(this, "canContinue");
     private final ReadOnlyObjectWrapper<Path> directory = new ReadOnlyObjectWrapper<>(this, "directory");
     private final ReadOnlyIntegerWrapper generation = new ReadOnlyIntegerWrapper(this, "generation", -1);
     private final ReadOnlyIntegerWrapper generations = new ReadOnlyIntegerWrapper(this, "generations");
@@ -59,6 +64,11 @@ public final class RunViewModel {
     private final ReadOnlyIntegerWrapper individualsTotal = new ReadOnlyIntegerWrapper(this, "individualsTotal");
     private final ReadOnlyStringWrapper eta = new ReadOnlyStringWrapper(this, "eta", "");
     private final ReadOnlyStringWrapper error = new ReadOnlyStringWrapper(this, "error", "");
+    private final ReadOnlyDoubleWrapper progress = new ReadOnlyDoubleWrapper(this, "progress");
+    private final ReadOnlyStringWrapper progressText = new ReadOnlyStringWrapper(this, "progressText", "");
+    private final ReadOnlyObjectWrapper<RunConfig> config = new ReadOnlyObjectWrapper<>(this, "config");
+    private final ReadOnlyObjectWrapper<Generation> currentGeneration =
+            new ReadOnlyObjectWrapper<>(this, "currentGeneration");
     private final ObservableList<GenerationPoint> series = FXCollections.observableArrayList();
     private final ObservableList<MemberRow> members = FXCollections.observableArrayList();
     private final ObservableList<EpochPoint> trainingCurve = FXCollections.observableArrayList();
@@ -66,18 +76,32 @@ public final class RunViewModel {
     private final ObservableList<MemberRow> membersView = FXCollections.unmodifiableObservableList(members);
     private final ObservableList<EpochPoint> curveView = FXCollections.unmodifiableObservableList(trainingCurve);
 
+    private final RunFollower follower;
     private RunControl control; // UI thread: that of the current run
-    private int runId;          // UI thread: posts of an earlier run are ignored
+    private int runId;          // UI thread: posts of an earlier run (or of an earlier opened directory) are ignored
     private double sessionSeconds;
     private int sessionGenerations;
+    private boolean readFailed; // UI thread: the error shown is that of the last read of a followed directory
 
-    /** A model that posts to {@code ui} and runs evolutions on {@code background}. */
+    /** A model that posts to {@code ui}, runs evolutions on {@code background} and follows with a daemon ticker. */
     public RunViewModel(UiThread ui, Background background) {
-        if (ui == null || background == null) {
-            throw new IllegalArgumentException("a run view model needs a UI thread and a background executor");
+        this(ui, background, Ticker.daemon());
+    }
+
+    /** A model that reads a followed run directory again at each tick of {@code ticker}. */
+    public RunViewModel(UiThread ui, Background background, Ticker ticker) {
+        if (ui == null || background == null || ticker == null) {
+            throw new IllegalArgumentException(
+                    "a run view model needs a UI thread, a background executor and a ticker");
         }
         this.ui = ui;
         this.background = background;
+        this.follower = new RunFollower(ui, background, ticker);
+        generation.addListener(o -> updateProgress());
+        individualsDone.addListener(o -> updateProgress());
+        generations.addListener(o -> updateProgress());
+        series.addListener((javafx.beans.Observable o) -> updateProgress());
+        state.addListener(o -> updateProgress());
     }
 
     /**
@@ -104,9 +128,11 @@ public final class RunViewModel {
      * Continues the run in {@code dir} (one stopped here or by the CLI, or interrupted) from its last
      * checkpoint, as {@code evojoint resume DIR} does: the series and the table first show the generations the
      * checkpoint holds. A directory that is not a run, or that another run is writing, ends in
-     * {@link RunState#FAILED} with the CLI's message.
+     * {@link RunState#FAILED} with the CLI's message; but a directory being {@link #open followed} that another
+     * process is writing keeps being followed, with that message in {@link #errorProperty()}, and false is
+     * returned.
      *
-     * @return false, changing nothing, when a run is active
+     * @return false when a run is active (changing nothing) or a followed run is written elsewhere
      * @throws IllegalArgumentException when {@code threads < 1} or {@code dir} is null
      */
     public boolean continueRun(Path dir, int threads) {
@@ -116,26 +142,124 @@ public final class RunViewModel {
         if (!canStart.get()) {
             return false;
         }
+        if (state.get() == RunState.FOLLOWING) {
+            // taken here, so that a directory another process still writes keeps being followed, with the reason
+            EvolutionRun run;
+            try {
+                run = EvolutionRun.open(dir);
+            } catch (RuntimeException e) {
+                error.set(ErrorMessages.of(e));
+                readFailed = false;
+                return false;
+            }
+            launch(dir, threads, () -> run);
+            return true;
+        }
         launch(dir, threads, () -> EvolutionRun.open(dir));
         return true;
+    }
+
+    /**
+     * Shows the run directory {@code dir} (made by the CLI or by this application): its series, its last
+     * generation's table, its generation count. A complete run ends in {@link RunState#COMPLETED}; an incomplete
+     * one is followed ({@link RunState#FOLLOWING}): read again at every tick of the ticker, on the background,
+     * its new generations appended, until it completes or another run is started or opened. A directory that is
+     * not a run ends in {@link RunState#FAILED} with a one-line message. A followed run that no process writes
+     * can be continued here ({@link #continueRun}).
+     *
+     * @return false, changing nothing, when a run is active
+     * @throws IllegalArgumentException when {@code dir} is null
+     */
+    public boolean open(Path dir) {
+        if (dir == null) {
+            throw new IllegalArgumentException("opening a run needs its directory");
+        }
+        if (!canStart.get()) {
+            return false;
+        }
+        ++runId; // posts of a run shown before are dropped
+        clearShown(dir);
+        setState(RunState.FOLLOWING);
+        follower.follow(dir, this::show, this::readFailed);
+        return true;
+    }
+
+    /** A first read that fails ends the view; a later one (a run restarted with --force, say) is shown and retried. */
+    private void readFailed(boolean first, String message) {
+        error.set(message);
+        readFailed = true;
+        if (first) {
+            stopFollowing();
+            setState(RunState.FAILED);
+        }
+    }
+
+    /** Appends what is new in {@code snap} (or replaces all, when the run was started anew in the directory). */
+    private void show(RunSnapshot snap) {
+        if (readFailed) {
+            error.set("");
+            readFailed = false;
+        }
+        config.set(snap.config());
+        generations.set(snap.config().evolution().generations());
+        individualsTotal.set(snap.config().evolution().population());
+        List<GenerationPoint> points = snap.points();
+        int n = series.size();
+        if (points.size() >= n && (n == 0 || points.get(n - 1).equals(series.get(n - 1)))) {
+            if (points.size() > n) {
+                series.addAll(points.subList(n, points.size()));
+            }
+        } else {
+            series.setAll(points);
+        }
+        if (snap.last() == null) {
+            currentGeneration.set(null);
+            members.clear();
+        } else if (currentGeneration.get() == null || currentGeneration.get().number() != snap.last().number()
+                || !members.equals(snap.rows())) {
+            currentGeneration.set(snap.last());
+            members.setAll(snap.rows());
+        }
+        generation.set(snap.completedGenerations() - 1);
+        individualsDone.set(snap.last() == null ? 0 : individualsTotal.get());
+        int left = generations.get() - snap.completedGenerations();
+        double perGeneration = snap.seconds().stream().mapToDouble(Double::doubleValue).average().orElse(0);
+        eta.set(snap.complete() || left <= 0 || snap.seconds().isEmpty() ? "" : RunProgress.eta(left * perGeneration));
+        if (snap.complete()) {
+            stopFollowing();
+            setState(RunState.COMPLETED);
+        }
+    }
+
+    private void stopFollowing() {
+        follower.stop();
+    }
+
+    /** Empties what is shown, for a run about to be shown in {@code dir}. */
+    private void clearShown(Path dir) {
+        stopFollowing();
+        series.clear();
+        members.clear();
+        trainingCurve.clear();
+        currentGeneration.set(null);
+        config.set(null);
+        error.set("");
+        readFailed = false;
+        eta.set("");
+        generation.set(-1);
+        generations.set(0);
+        individualsDone.set(0);
+        individualsTotal.set(0);
+        directory.set(dir);
     }
 
     private void launch(Path dir, int threads, Supplier<EvolutionRun> opener) {
         int id = ++runId;
         RunControl c = new RunControl();
         control = c;
-        series.clear();
-        members.clear();
-        trainingCurve.clear();
-        error.set("");
-        eta.set("");
-        generation.set(-1);
-        generations.set(0);
-        individualsDone.set(0);
-        individualsTotal.set(0);
+        clearShown(dir);
         sessionSeconds = 0;
         sessionGenerations = 0;
-        directory.set(dir);
         setState(RunState.RUNNING);
         Listener listener = new Listener(id);
         background.execute(() -> evolve(id, opener, threads, c, listener));
@@ -156,14 +280,17 @@ public final class RunViewModel {
                 rows = MemberRow.of(saved.lastGeneration());
             }
             List<MemberRow> savedRows = rows;
+            RunConfig runConfig = run.config();
             listener.post(() -> {
+                config.set(runConfig);
                 generations.set(total);
                 individualsTotal.set(population);
                 series.setAll(points);
-                members.setAll(savedRows);
-                if (saved != null) {
+                if (saved != null) { // first: a view showing the table's first row asks for its generation
+                    currentGeneration.set(saved.lastGeneration());
                     generation.set(saved.generation());
                 }
+                members.setAll(savedRows);
             });
             EvolutionResult result = run.run(threads, listener, c);
             end = result.completed() ? RunState.COMPLETED : RunState.STOPPED;
@@ -226,47 +353,45 @@ public final class RunViewModel {
         canPause.set(s == RunState.RUNNING);
         canResume.set(s == RunState.PAUSING || s == RunState.PAUSED);
         canStop.set(s == RunState.RUNNING || s == RunState.PAUSING || s == RunState.PAUSED);
+        canContinue.set((s == RunState.FOLLOWING || s == RunState.STOPPED) && directory.get() != null);
         state.set(s);
     }
 
     /** The generation just completed: its chart point, its table, and the time left. */
     private void completed(Generation g, List<MemberRow> rows) {
         series.add(GenerationPoint.of(g.stats()));
+        currentGeneration.set(g);
         members.setAll(rows);
         sessionSeconds += g.stats().seconds();
         sessionGenerations++;
-        int left = generations.get() - (g.number() + 1);
-        eta.set(left <= 0 ? "" : etaText(left * sessionSeconds / sessionGenerations));
+        refreshEta();
     }
 
-    /** "about 1 h 02 min left", "about 3 min 05 s left", "about 12 s left": a time left, to the second. */
-    static String etaText(double seconds) {
-        long s = Math.max(0, Math.round(seconds));
-        String t;
-        if (s >= 3600) {
-            t = String.format(Locale.ROOT, "%d h %02d min", s / 3600, s % 3600 / 60);
-        } else if (s >= 60) {
-            t = String.format(Locale.ROOT, "%d min %02d s", s / 60, s % 60);
-        } else {
-            t = s + " s";
+    /** The time left, from this session's mean generation time; it shrinks as the generation in progress does. */
+    private void refreshEta() {
+        if (sessionGenerations == 0) {
+            return; // nothing measured yet
         }
-        return "about " + t + " left";
+        double left = RunProgress.secondsLeft(generations.get(), series.size(), generation.get(),
+                individualsDone.get(), individualsTotal.get(), sessionSeconds / sessionGenerations);
+        eta.set(left <= 0 ? "" : RunProgress.eta(left));
+    }
+
+    private void updateProgress() {
+        RunProgress p = RunProgress.of(state.get().isActive(), generation.get(), series.size(), generations.get(),
+                individualsDone.get(), individualsTotal.get());
+        progress.set(p.fraction());
+        progressText.set(p.words());
     }
 
     /**
-     * The engine's calls, from its thread and the workers', turned into posts to the UI thread. Epochs are
-     * buffered and posted in batches, at most one post pending at a time, so that fast trainings do not flood the
-     * UI thread.
+     * The engine's calls, from its thread and the workers', turned into posts to the UI thread; epochs go through
+     * a {@link CurveBuffer}, in batches.
      */
     private final class Listener implements EvolutionListener {
 
         private final int id;
-        private final Object curveLock = new Object();
-        private final List<EpochPoint> pending = new ArrayList<>(); // guarded by curveLock
-        private boolean restart;                                    // guarded by curveLock
-        private int followedGeneration = -1;                        // guarded by curveLock
-        private int followedIndex = -1;                             // guarded by curveLock
-        private final AtomicBoolean drainPosted = new AtomicBoolean();
+        private final CurveBuffer curve = new CurveBuffer();
 
         Listener(int id) {
             this.id = id;
@@ -294,45 +419,25 @@ public final class RunViewModel {
             post(() -> { // posts from several workers may arrive out of order
                 if (generation.get() == g && done > individualsDone.get()) {
                     individualsDone.set(done);
+                    refreshEta();
                 }
                 individualsTotal.set(total);
             });
         }
 
-        /** The curve follows the individual whose training started last (epoch 0); the others' epochs are dropped. */
         @Override
         public void trainingEpoch(int g, int index, int epoch, double sse) {
-            synchronized (curveLock) {
-                if (epoch == 0) {
-                    followedGeneration = g;
-                    followedIndex = index;
-                    pending.clear();
-                    restart = true;
-                }
-                if (g != followedGeneration || index != followedIndex) {
-                    return;
-                }
-                pending.add(new EpochPoint(epoch, sse));
-            }
-            if (!drainPosted.getAndSet(true)) {
+            if (curve.add(g, index, epoch, sse)) {
                 post(this::drainCurve);
             }
         }
 
         private void drainCurve() {
-            drainPosted.set(false);
-            List<EpochPoint> points;
-            boolean fresh;
-            synchronized (curveLock) {
-                points = List.copyOf(pending);
-                pending.clear();
-                fresh = restart;
-                restart = false;
-            }
-            if (fresh) {
-                trainingCurve.setAll(points);
+            CurveBuffer.Batch b = curve.take();
+            if (b.fresh()) {
+                trainingCurve.setAll(b.points());
             } else {
-                trainingCurve.addAll(points);
+                trainingCurve.addAll(b.points());
             }
         }
 
@@ -350,6 +455,33 @@ public final class RunViewModel {
                 }
             });
         }
+    }
+
+    /**
+     * The member that {@code row} (one of {@link #getMembers()}) shows, with its run's genome layout; empty when
+     * the row is not of the current generation.
+     */
+    public Optional<ShownMember> shownMember(MemberRow row) {
+        Generation g = currentGeneration.get();
+        RunConfig c = config.get();
+        if (row == null || g == null || c == null || !members.contains(row)) {
+            return Optional.empty();
+        }
+        return Optional.of(MemberExport.member(c, g, row));
+    }
+
+    /**
+     * The network of {@code row}'s member as a net file, built as the run builds {@code best-net.json} (its
+     * provenance names the generation, the rank and the fitness); empty when the row is not of the current
+     * generation.
+     */
+    public Optional<ShownNet> shownNet(MemberRow row) {
+        Generation g = currentGeneration.get();
+        RunConfig c = config.get();
+        if (row == null || g == null || c == null || !members.contains(row)) {
+            return Optional.empty();
+        }
+        return Optional.of(MemberExport.net(c, g, row));
     }
 
     public ReadOnlyObjectProperty<RunState> stateProperty() {
@@ -374,6 +506,31 @@ public final class RunViewModel {
 
     public ReadOnlyBooleanProperty canStopProperty() {
         return canStop.getReadOnlyProperty();
+    }
+
+    /** Whether {@link #continueRun} may continue {@link #directoryProperty()}: a run stopped here or a followed one. */
+    public ReadOnlyBooleanProperty canContinueProperty() {
+        return canContinue.getReadOnlyProperty();
+    }
+
+    /** The configuration of the run shown; null before a run starts or is read. */
+    public ReadOnlyObjectProperty<RunConfig> configProperty() {
+        return config.getReadOnlyProperty();
+    }
+
+    /** The last completed generation with its members' genomes and networks; null before the first. */
+    public ReadOnlyObjectProperty<Generation> currentGenerationProperty() {
+        return currentGeneration.getReadOnlyProperty();
+    }
+
+    /** The fraction of the run done, 0 to 1. */
+    public ReadOnlyDoubleProperty progressProperty() {
+        return progress.getReadOnlyProperty();
+    }
+
+    /** The progress in words ("generation 3 of 5: 7 of 20 individuals trained"); empty before a run. */
+    public ReadOnlyStringProperty progressTextProperty() {
+        return progressText.getReadOnlyProperty();
     }
 
     /** The directory of the current (or last) run; null before the first. */
