@@ -11,7 +11,7 @@ import java.util.concurrent.TimeUnit;
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Split;
-import org.evojoint.gui.workspace.ShownDataset;
+import org.evojoint.gui.shown.ShownDataset;
 import org.evojoint.gui.workspace.Workspace;
 import org.evojoint.quaternion.Vec3;
 import org.junit.jupiter.api.AfterEach;

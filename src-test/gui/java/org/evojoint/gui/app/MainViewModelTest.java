@@ -16,7 +16,7 @@ import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
 import org.evojoint.gui.run.RunState;
-import org.evojoint.gui.workspace.ShownDataset;
+import org.evojoint.gui.shown.ShownDataset;
 import org.evojoint.gui.workspace.Workspace;
 import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.BeforeEach;

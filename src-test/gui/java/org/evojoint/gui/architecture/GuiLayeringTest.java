@@ -1,6 +1,7 @@
 package org.evojoint.gui.architecture;
 
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.slices;
 
 import com.tngtech.archunit.core.importer.ImportOption;
 import com.tngtech.archunit.junit.AnalyzeClasses;
@@ -27,6 +28,11 @@ class GuiLayeringTest {
             .resideInAnyPackage("org.evojoint.gui.workspace..", "org.evojoint.gui.common..")
             .should().dependOnClassesThat().resideInAnyPackage("javafx.scene..", "javafx.application..")
             .because("the workspace and the common adapters are used by ViewModels and their tests");
+
+    /** Each package is its own slice ({@code run} and {@code run.view} are two): views sit above their models. */
+    @ArchTest
+    static final ArchRule guiPackagesHaveNoCycles = slices().matching("org.evojoint.gui.(**)").should()
+            .beFreeOfCycles();
 
     @ArchTest
     static final ArchRule theCoreUsesNoGuiCode = noClasses().that().resideOutsideOfPackage("org.evojoint.gui..")

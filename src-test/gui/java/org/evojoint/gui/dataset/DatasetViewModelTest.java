@@ -15,7 +15,7 @@ import org.evojoint.dataset.Pca;
 import org.evojoint.dataset.Split;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.workspace.ShownDataset;
+import org.evojoint.gui.shown.ShownDataset;
 import org.junit.jupiter.api.Test;
 
 /** Counts and PCA of the regular sample's dataset, equal to core's; choices, too few patterns, stale results. */

@@ -4,7 +4,7 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.gui.fx.SampleFiles;
-import org.evojoint.gui.workspace.ShownDataset;
+import org.evojoint.gui.shown.ShownDataset;
 
 /** The dataset of samples/regular-cone-20.json, generated once by core as {@code evojoint dataset} generates it. */
 final class RegularSample {

@@ -15,7 +15,7 @@ import org.evojoint.evolution.EvolutionState;
 import org.evojoint.evolution.Generation;
 import org.evojoint.evolution.Member;
 import org.evojoint.experiment.EvolutionRun;
-import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.shown.ShownMember;
 
 /** The fittest member of a one-generation evolution of a tiny configuration of the regular cone, run by core. */
 final class Evolved {

@@ -13,7 +13,7 @@ import javafx.stage.Stage;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
 import org.evojoint.gui.fx.PngSnapshots;
-import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.shown.ShownMember;
 import org.evojoint.gui.workspace.Workspace;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;

@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.SimpleObjectProperty;
 
-import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.shown.ShownMember;
 import org.junit.jupiter.api.Test;
 
 /** The grid follows the selected member, and the hover line describes cells. */

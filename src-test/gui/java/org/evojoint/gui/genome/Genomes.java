@@ -8,7 +8,7 @@ import org.evojoint.genome.BitGenome;
 import org.evojoint.genome.Decoder;
 import org.evojoint.genome.GenomeLayout;
 import org.evojoint.genome.Phenotype;
-import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.shown.ShownMember;
 import org.evojoint.network.Network;
 import org.evojoint.network.Topology;
 import org.evojoint.random.Rng;

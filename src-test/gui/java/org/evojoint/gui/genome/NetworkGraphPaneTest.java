@@ -14,7 +14,7 @@ import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
 import org.evojoint.gui.fx.PngSnapshots;
 import org.evojoint.gui.fx.SampleFiles;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.Test;

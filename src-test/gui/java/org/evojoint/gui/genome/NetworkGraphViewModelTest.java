@@ -6,8 +6,8 @@ import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.SimpleObjectProperty;
 
 import org.evojoint.gui.fx.SampleFiles;
-import org.evojoint.gui.workspace.ShownMember;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownMember;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.Test;
 

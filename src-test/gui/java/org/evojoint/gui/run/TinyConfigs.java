@@ -4,17 +4,17 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
 
 /** Runs small enough for a unit test: the paper's regular cone, 4 individuals, at most 3 hidden nodes, 8 epochs. */
-final class TinyConfigs {
+public final class TinyConfigs {
 
     private TinyConfigs() {
     }
 
-    static RunConfig generations(int generations) {
+    public static RunConfig generations(int generations) {
         return ConfigReader.parse(json(generations));
     }
 
     /** The configuration file of {@link #generations}. */
-    static String json(int generations) {
+    public static String json(int generations) {
         return json(generations, 60, 8);
     }
 
@@ -22,7 +22,7 @@ final class TinyConfigs {
      * A run whose generations last long enough (a second or so) for a view test to click Pause or Stop while one
      * is being evaluated.
      */
-    static String slowJson(int generations) {
+    public static String slowJson(int generations) {
         return json(generations, 300, 4000);
     }
 

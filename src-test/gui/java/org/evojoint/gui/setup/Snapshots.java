@@ -12,12 +12,12 @@ import javafx.scene.image.Image;
 import javafx.scene.image.PixelFormat;
 
 /** Test images as PNG files, without javafx.swing: the pixels copied into an AWT image. */
-final class Snapshots {
+public final class Snapshots {
 
     private Snapshots() {
     }
 
-    static void writePng(Image image, Path file) {
+    public static void writePng(Image image, Path file) {
         int w = (int) image.getWidth(), h = (int) image.getHeight();
         BufferedImage out = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
         int[] argb = new int[w * h];

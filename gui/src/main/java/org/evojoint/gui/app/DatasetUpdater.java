@@ -13,7 +13,7 @@ import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.gui.common.ErrorMessages;
-import org.evojoint.gui.workspace.ShownDataset;
+import org.evojoint.gui.shown.ShownDataset;
 import org.evojoint.gui.workspace.Workspace;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Vec3;

@@ -19,7 +19,7 @@ import javafx.collections.ObservableList;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.setup.SetupViewModel;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 import org.evojoint.netfile.NetFile;
 

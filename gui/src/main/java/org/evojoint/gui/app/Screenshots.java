@@ -29,7 +29,7 @@ import org.evojoint.experiment.RunView;
 import org.evojoint.genome.GenomeLayout;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.run.RunState;
-import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.shown.ShownMember;
 import org.evojoint.gui.workspace.Workspace;
 
 /**

@@ -22,7 +22,7 @@ import org.evojoint.dataset.Split;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.workspace.ShownDataset;
+import org.evojoint.gui.shown.ShownDataset;
 
 /**
  * The dataset view's model: for the shown dataset, the valid, invalid and excluded counts per split, and the PCA

@@ -7,7 +7,7 @@ import javafx.beans.property.ReadOnlyStringProperty;
 import javafx.beans.property.ReadOnlyStringWrapper;
 
 import org.evojoint.gui.common.ErrorMessages;
-import org.evojoint.gui.workspace.ShownMember;
+import org.evojoint.gui.shown.ShownMember;
 
 /**
  * The genome grid's model: the {@link GenomeGrid} of the selected member (null when none is), a title, and the

@@ -6,8 +6,8 @@ import javafx.beans.property.ReadOnlyObjectWrapper;
 import javafx.beans.property.ReadOnlyStringProperty;
 import javafx.beans.property.ReadOnlyStringWrapper;
 
-import org.evojoint.gui.workspace.ShownMember;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownMember;
+import org.evojoint.gui.shown.ShownNet;
 
 /**
  * The network graph's model: the {@link NetworkGraph} of the selected member, or, when no member is selected, of

@@ -8,8 +8,8 @@ import org.evojoint.config.RunConfig;
 import org.evojoint.evolution.Generation;
 import org.evojoint.evolution.Member;
 import org.evojoint.genome.GenomeLayout;
-import org.evojoint.gui.workspace.ShownMember;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownMember;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.netfile.NetFile;
 
 /**

@@ -30,8 +30,8 @@ import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.workspace.ShownMember;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownMember;
+import org.evojoint.gui.shown.ShownNet;
 
 /**
  * The run view's model: starts an evolution in a run directory on {@link Background}, lets it be paused,

@@ -7,6 +7,9 @@ import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.SimpleIntegerProperty;
 import javafx.beans.property.SimpleObjectProperty;
 
+import org.evojoint.gui.shown.ShownDataset;
+import org.evojoint.gui.shown.ShownMember;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.config.RunConfig;
 
 import org.evojoint.gui.common.Background;

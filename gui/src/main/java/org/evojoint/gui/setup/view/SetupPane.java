@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import java.util.TreeMap;
 
@@ -18,6 +18,8 @@ import javafx.scene.layout.Priority;
 import javafx.scene.layout.Region;
 import javafx.scene.layout.VBox;
 
+import org.evojoint.gui.setup.SetupViewModel;
+import org.evojoint.gui.setup.SpherePreviewViewModel;
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.gui.workspace.Workspace;
 

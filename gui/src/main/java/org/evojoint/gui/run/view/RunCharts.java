@@ -1,4 +1,8 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
+
+import org.evojoint.gui.run.EpochPoint;
+import org.evojoint.gui.run.GenerationPoint;
+import org.evojoint.gui.run.RunViewModel;
 
 import java.util.ArrayList;
 import java.util.List;

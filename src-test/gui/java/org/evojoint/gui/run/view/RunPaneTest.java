@@ -1,4 +1,4 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -20,6 +20,11 @@ import javafx.scene.control.TableRow;
 import javafx.scene.control.TableView;
 import javafx.stage.Stage;
 
+import org.evojoint.gui.run.GenerationPoint;
+import org.evojoint.gui.run.MemberRow;
+import org.evojoint.gui.run.RunState;
+import org.evojoint.gui.run.RunViewModel;
+import org.evojoint.gui.run.TinyConfigs;
 import org.evojoint.evolution.EvolutionListener;
 import org.evojoint.evolution.RunControl;
 import org.evojoint.experiment.EvolutionRun;

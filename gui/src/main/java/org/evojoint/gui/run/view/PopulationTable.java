@@ -1,4 +1,4 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
 
 import java.util.Comparator;
 import java.util.function.DoubleFunction;
@@ -15,6 +15,8 @@ import javafx.scene.control.TableCell;
 import javafx.scene.control.TableColumn;
 import javafx.scene.control.TableView;
 
+import org.evojoint.gui.run.MemberRow;
+import org.evojoint.gui.run.RunViewModel;
 import org.evojoint.gui.workspace.Workspace;
 
 /**

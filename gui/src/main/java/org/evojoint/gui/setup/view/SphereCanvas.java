@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import java.util.List;
 import java.util.function.IntSupplier;
@@ -14,6 +14,9 @@ import javafx.scene.paint.RadialGradient;
 import javafx.scene.paint.Stop;
 import javafx.scene.text.Font;
 
+import org.evojoint.gui.setup.BoundaryCurves;
+import org.evojoint.gui.setup.SpherePreviewViewModel;
+import org.evojoint.gui.setup.SphereProjection;
 import org.evojoint.quaternion.Vec3;
 
 /**

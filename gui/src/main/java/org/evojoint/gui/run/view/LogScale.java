@@ -1,4 +1,4 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
 
 import javafx.scene.chart.NumberAxis;
 import javafx.util.StringConverter;

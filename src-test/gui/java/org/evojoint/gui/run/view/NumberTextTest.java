@@ -1,4 +1,5 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
+
 
 import static org.assertj.core.api.Assertions.assertThat;
 

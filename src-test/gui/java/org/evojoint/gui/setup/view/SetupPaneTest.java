@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -18,6 +18,7 @@ import javafx.scene.control.TextField;
 import javafx.scene.input.KeyCode;
 import javafx.stage.Stage;
 
+import org.evojoint.gui.setup.SetupViewModel;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.gui.common.Background;

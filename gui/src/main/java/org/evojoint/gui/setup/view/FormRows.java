@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -35,6 +35,8 @@ import javafx.scene.layout.VBox;
 import javafx.util.Duration;
 import javafx.util.StringConverter;
 
+import org.evojoint.gui.setup.SetupViewModel;
+import org.evojoint.gui.setup.TextValues;
 import org.evojoint.io.Labeled;
 import org.evojoint.quaternion.Vec3;
 

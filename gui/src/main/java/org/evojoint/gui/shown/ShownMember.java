@@ -1,4 +1,4 @@
-package org.evojoint.gui.workspace;
+package org.evojoint.gui.shown;
 
 import java.util.Objects;
 

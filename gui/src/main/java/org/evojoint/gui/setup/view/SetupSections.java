@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import javafx.scene.control.Button;
 import javafx.scene.control.CheckBox;
@@ -7,6 +7,10 @@ import javafx.scene.control.TitledPane;
 import javafx.scene.layout.HBox;
 import javafx.scene.layout.Priority;
 
+import org.evojoint.gui.setup.EvolutionFields;
+import org.evojoint.gui.setup.SetupViewModel;
+import org.evojoint.gui.setup.TextValues;
+import org.evojoint.gui.setup.TrainingFields;
 import org.evojoint.config.Connectivity;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;

@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import javafx.beans.binding.BooleanBinding;
 import javafx.geometry.Insets;
@@ -6,6 +6,7 @@ import javafx.scene.control.TitledPane;
 import javafx.scene.layout.GridPane;
 import javafx.scene.layout.VBox;
 
+import org.evojoint.gui.setup.SetupViewModel;
 import org.evojoint.config.ConstraintConfig;
 
 /**

@@ -1,4 +1,5 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
+
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;

@@ -1,4 +1,4 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
 
 import java.io.File;
 import java.nio.file.InvalidPathException;
@@ -29,6 +29,9 @@ import javafx.scene.layout.VBox;
 import javafx.stage.DirectoryChooser;
 import javafx.util.StringConverter;
 
+import org.evojoint.gui.run.RunDirectories;
+import org.evojoint.gui.run.RunState;
+import org.evojoint.gui.run.RunViewModel;
 import org.evojoint.gui.workspace.Workspace;
 
 /**

@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -12,6 +12,8 @@ import javafx.scene.control.ScrollPane;
 import javafx.scene.image.Image;
 import javafx.stage.Stage;
 
+import org.evojoint.gui.setup.SetupViewModel;
+import org.evojoint.gui.setup.Snapshots;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
 import org.evojoint.gui.workspace.Workspace;

@@ -1,4 +1,4 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
 
 import java.math.BigDecimal;
 import java.math.MathContext;

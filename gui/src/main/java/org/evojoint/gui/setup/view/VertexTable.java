@@ -1,4 +1,4 @@
-package org.evojoint.gui.setup;
+package org.evojoint.gui.setup.view;
 
 import javafx.beans.Observable;
 import javafx.beans.property.ReadOnlyObjectWrapper;
@@ -13,6 +13,8 @@ import javafx.scene.layout.HBox;
 import javafx.scene.layout.VBox;
 import javafx.util.converter.DefaultStringConverter;
 
+import org.evojoint.gui.setup.SetupViewModel;
+import org.evojoint.gui.setup.TextValues;
 import org.evojoint.quaternion.Vec3;
 
 /**

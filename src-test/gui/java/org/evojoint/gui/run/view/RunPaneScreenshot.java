@@ -1,4 +1,4 @@
-package org.evojoint.gui.run;
+package org.evojoint.gui.run.view;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -15,6 +15,8 @@ import javafx.scene.image.PixelReader;
 import javafx.scene.image.WritableImage;
 import javafx.stage.Stage;
 
+import org.evojoint.gui.run.RunDirectories;
+import org.evojoint.gui.run.RunViewModel;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.workspace.Workspace;
 import org.junit.jupiter.api.Assumptions;
