@@ -27,6 +27,7 @@ public final class EvojointApp extends Application {
     public void start(Stage stage) {
         Workspace workspace = new Workspace(FxThread.get(), Background.daemonPool());
         MainWindow window = MainWindow.forApplication(workspace, stage, getHostServices()::showDocument);
+        Views.install(window);
         reportUncaughtErrors(window);
         show(stage, window);
         List<String> args = getParameters().getRaw();

@@ -174,6 +174,7 @@ public final class MainViewModel {
             return fail(naming(config, setup.fileErrorProperty().get()));
         }
         becomeCopy("run " + dir);
+        workspace.run().open(dir); // its generations in the run view, followed while another process writes it
         Path csv = dir.resolve(EvolutionRun.DATASET);
         if (Files.isRegularFile(csv)) {
             datasets.runOpened(setup.config().orElseThrow(), csv);

@@ -146,6 +146,7 @@ public final class Screenshots {
         MainViewModel model = new MainViewModel(ws, none, new RecentFiles(scratch.resolve("recent.json")),
                 scratch, Clock.systemDefaultZone(), 0);
         MainWindow window = new MainWindow(model, none, stage, null);
+        Views.install(window);
         stage.setScene(new Scene(window.root(), MainWindow.WIDTH, MainWindow.HEIGHT));
         stage.show();
         return window;

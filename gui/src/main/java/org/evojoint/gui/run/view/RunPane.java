@@ -5,6 +5,7 @@ import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Objects;
+import java.util.function.Consumer;
 
 import javafx.beans.binding.Bindings;
 import javafx.beans.property.ObjectProperty;
@@ -47,6 +48,7 @@ public final class RunPane {
 
     private final Workspace workspace;
     private final RunViewModel vm;
+    private Consumer<Path> runOpener;
     private final BorderPane root = new BorderPane();
     private final RunCharts charts;
     private final PopulationTable population;
@@ -57,6 +59,7 @@ public final class RunPane {
     public RunPane(Workspace workspace) {
         this.workspace = workspace;
         this.vm = workspace.run();
+        this.runOpener = vm::open;
         this.threads = workspace.threadsProperty().asObject();
         charts = new RunCharts(vm.getSeries(), vm.getTrainingCurve());
         population = new PopulationTable(workspace);
@@ -75,6 +78,14 @@ public final class RunPane {
         if (workspace.runDirectoryProperty().get() == null) {
             workspace.runDirectoryProperty().set(suggestion());
         }
+    }
+
+    /**
+     * What "Open run..." does with the chosen directory: by default it shows the run here only; the window sets
+     * File, Open run directory, which also loads the run's configuration, dataset and best net.
+     */
+    public void setRunOpener(Consumer<Path> opener) {
+        runOpener = opener == null ? vm::open : opener;
     }
 
     public Node node() {
@@ -107,7 +118,7 @@ public final class RunPane {
         resume.setOnAction(e -> vm.resume());
         stop.setOnAction(e -> vm.stop());
         cont.setOnAction(e -> vm.continueRun(vm.directoryProperty().get(), workspace.threadsProperty().get()));
-        open.setOnAction(e -> chooseDirectory("Open a run directory").ifPresent(vm::open));
+        open.setOnAction(e -> chooseDirectory("Open a run directory").ifPresent(d -> runOpener.accept(d)));
 
         Spinner<Integer> spinner = new Spinner<>();
         spinner.setId("threads");
