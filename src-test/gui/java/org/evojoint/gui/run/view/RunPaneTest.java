@@ -125,16 +125,20 @@ class RunPaneTest {
                 .startsWith("completed: 2 of 2 generations completed");
     }
 
-    /** Ten generations of about a second each: time enough to click while one is being evaluated. */
+    /**
+     * Forty generations of about a second each: time enough to click while one is being evaluated, even on a loaded
+     * machine where a robot click takes seconds (with ten, a run once completed before Stop reached it); the stop
+     * ends the run long before the fortieth.
+     */
     @Test
     void pauseResumeAndStopFromTheButtons(FxRobot robot) throws Exception {
-        load(robot, TinyConfigs.slowJson(10));
+        load(robot, TinyConfigs.slowJson(40));
 
         robot.clickOn("#start");
         robot.clickOn("#pause");
         waitFor(RunState.PAUSED);
         int paused = vm.getSeries().size();
-        assertThat(paused).isBetween(1, 9);
+        assertThat(paused).isBetween(1, 39);
         assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(paused);
         assertThat(robot.lookup("#resume").queryAs(Button.class).isDisabled()).isFalse();
         assertThat(robot.lookup("#pause").queryAs(Button.class).isDisabled()).isTrue();
@@ -145,7 +149,7 @@ class RunPaneTest {
         robot.clickOn("#stop");
         waitFor(RunState.STOPPED);
 
-        assertThat(vm.getSeries().size()).isBetween(paused + 1, 9);
+        assertThat(vm.getSeries().size()).isBetween(paused + 1, 39);
         assertThat(points(pane.charts().fitnessChart(), 0)).isEqualTo(vm.getSeries().size());
         assertThat(robot.lookup("#continue").queryAs(Button.class).isDisabled()).isFalse();
         assertThat(robot.lookup("#stop").queryAs(Button.class).isDisabled()).isTrue();
