@@ -183,6 +183,7 @@ public final class Limb3DView {
         worst.setEditable(true);
         worst.setPrefWidth(90);
         worst.valueProperty().addListener((o, a, b) -> model.worstCountProperty().set(b));
+        model.worstCountProperty().addListener((o, a, b) -> worst.getValueFactory().setValue(b.intValue()));
         worst.disableProperty().bind(model.arcsProperty().isNotEqualTo(ArcSelection.WORST));
         Label picked = new Label();
         picked.textProperty().bind(javafx.beans.binding.Bindings.createStringBinding(() ->

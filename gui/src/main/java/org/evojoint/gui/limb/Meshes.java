@@ -126,11 +126,13 @@ public final class Meshes {
 
     /**
      * A ribbon of width {@code width} along the polyline {@code line} (unit points, lifted by {@code lift}), flat
-     * in the sphere's tangent plane: one quad per segment, or per second segment when {@code dashed}.
+     * in the sphere's tangent plane: one quad per segment, or per second segment when {@code dashed}, counted from
+     * the end so that a dashed line always shows where it arrives.
      */
     public Meshes ribbons(List<Vec3> line, double width, double lift, boolean dashed, float u) {
         int t = color(u);
-        for (int i = 0; i + 1 < line.size(); i += dashed ? 2 : 1) {
+        int segments = line.size() - 1;
+        for (int i = dashed ? (segments - 1) % 2 : 0; i >= 0 && i < segments; i += dashed ? 2 : 1) {
             Vec3 a = line.get(i).times(1 + lift), b = line.get(i + 1).times(1 + lift);
             Vec3 d = b.minus(a);
             Vec3 side = d.cross(a.plus(b));

@@ -97,4 +97,9 @@ public final class PatternMeshes {
     public static MeshData boundary(LimbScene s) {
         return new Meshes().tube(s.boundary(), true, BOUNDARY_RADIUS, 6, 0.5f).build();
     }
+
+    /** The boundary of {@code c} as a closed tube. */
+    public static MeshData boundary(org.evojoint.constraint.Constraint c) {
+        return new Meshes().tube(SphereGeometry.boundary(c), true, BOUNDARY_RADIUS, 6, 0.5f).build();
+    }
 }

@@ -38,7 +38,7 @@ import org.evojoint.quaternion.Vec3;
  */
 public final class SphereView {
 
-    private static final double DEFAULT_YAW = -35, DEFAULT_PITCH = -20, DEFAULT_DISTANCE = 4.6;
+    private static final double DEFAULT_YAW = -35, DEFAULT_PITCH = -20, DEFAULT_DISTANCE = 5.4;
 
     private final Group layers = new Group();
     private final Group limbs = new Group();
