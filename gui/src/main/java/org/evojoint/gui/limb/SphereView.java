@@ -45,10 +45,11 @@ public final class SphereView {
     private final Group world = new Group();
     private final Map<String, MeshView> meshes = new LinkedHashMap<>();
     private final Map<String, Cylinder> limbNodes = new LinkedHashMap<>();
+    private final Map<String, Sphere> limbEnds = new LinkedHashMap<>();
     private final AmbientLight flat = new AmbientLight(Color.WHITE);
     private final PointLight key = new PointLight(Color.gray(0.6));
     private final AmbientLight fill = new AmbientLight(Color.gray(0.4));
-    private final Sphere sphere = new Sphere(1, 96);
+    private final Sphere sphere = new Sphere(1, 64);
     private final PerspectiveCamera camera = new PerspectiveCamera(true);
     private final Rotate yaw = new Rotate(DEFAULT_YAW, Rotate.Y_AXIS);
     private final Rotate pitch = new Rotate(DEFAULT_PITCH, Rotate.X_AXIS);
@@ -152,19 +153,32 @@ public final class SphereView {
         return img;
     }
 
-    /** Shows the limb {@code name} from the origin to {@code endpoint} in colour {@code rgb}, or hides it (null). */
+    /**
+     * Shows the limb {@code name} from the origin to {@code endpoint} in colour {@code rgb}, with a knob at the end
+     * (limbs a few degrees apart overlap along their length, their ends do not), or hides it (null).
+     */
     public void setLimb(String name, Vec3 endpoint, int rgb, double radius) {
+        PhongMaterial paint = new PhongMaterial(Color.rgb((rgb >> 16) & 255, (rgb >> 8) & 255, rgb & 255));
         Cylinder c = limbNodes.computeIfAbsent(name, n -> {
             Cylinder cyl = new Cylinder(radius, 1, 16);
             cyl.setId(n);
-            cyl.setMaterial(new PhongMaterial(Color.rgb((rgb >> 16) & 255, (rgb >> 8) & 255, rgb & 255)));
+            cyl.setMaterial(paint);
             cyl.setMouseTransparent(true);
             limbs.getChildren().add(cyl);
             return cyl;
         });
+        Sphere knob = limbEnds.computeIfAbsent(name, n -> {
+            Sphere s = new Sphere(radius * 2.2, 16);
+            s.setMaterial(paint);
+            s.setMouseTransparent(true);
+            limbs.getChildren().add(s);
+            return s;
+        });
         c.setVisible(endpoint != null);
+        knob.setVisible(endpoint != null);
         if (endpoint != null) {
             place(c, endpoint);
+            knob.getTransforms().setAll(new Translate(endpoint.x(), endpoint.y(), endpoint.z()));
         }
     }
 
@@ -183,7 +197,7 @@ public final class SphereView {
         limbMode = on;
     }
 
-    /** Turns the camera about the vertical by {@code degrees} (orbiting; also the frame-time measurement's motion). */
+    /** Turns the camera by {@code dYaw} degrees about the vertical and {@code dPitch} about the horizontal. */
     public void orbit(double dYaw, double dPitch) {
         yaw.setAngle(yaw.getAngle() + dYaw);
         pitch.setAngle(Math.max(-89, Math.min(89, pitch.getAngle() + dPitch)));
