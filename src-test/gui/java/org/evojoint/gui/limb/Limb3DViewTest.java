@@ -9,6 +9,8 @@ import javafx.geometry.Point3D;
 import javafx.scene.Scene;
 import javafx.scene.SnapshotParameters;
 import javafx.scene.image.WritableImage;
+import javafx.scene.input.KeyCode;
+import javafx.scene.input.MouseButton;
 import javafx.scene.paint.Color;
 import javafx.stage.Stage;
 
@@ -126,6 +128,28 @@ class Limb3DViewTest {
         }
         assertThat(tried).isGreaterThan(10);
         assertThat(hits).as("patterns found of %d", tried).isGreaterThanOrEqualTo(tried * 8 / 10);
+    }
+
+    @Test
+    void ctrlDragPosesTheLimbUnderTheMouseAndADragOrbits(FxRobot robot) {
+        Vec3 eye = camera(robot);
+        // a direction on the sphere's visible side, off its centre: where the mouse goes down
+        Vec3 target = eye.normalize().plus(new Vec3(0.35, 0.1, 0)).normalize();
+        Point2D at = project(robot, target);
+        Point2D[] origin = new Point2D[1];
+        robot.interact(() -> origin[0] = view.sphere().subScene().localToScreen(0, 0));
+        Point2D screen = at.add(origin[0]);
+        robot.press(KeyCode.CONTROL).moveTo(screen).press(MouseButton.PRIMARY).moveBy(1, 0).moveBy(-1, 0)
+                .release(MouseButton.PRIMARY).release(KeyCode.CONTROL);
+        LimbReadout r = view.model().readoutProperty().get();
+        assertThat(Math.toDegrees(r.endpoint().angleTo(target))).as("posed endpoint").isLessThan(2);
+        assertThat(robot.lookup("#verdict").queryAs(javafx.scene.control.Label.class).getText())
+                .isEqualTo(r.verdict());
+        robot.moveTo(screen).drag(MouseButton.PRIMARY).moveBy(60, 0).release(MouseButton.PRIMARY);
+        assertThat(camera(robot).distanceTo(eye)).as("the camera orbited").isGreaterThan(0.5);
+        assertThat(view.model().readoutProperty().get()).isEqualTo(r);
+        robot.interact(() -> view.sphere().resetView());
+        assertThat(camera(robot).distanceTo(eye)).isLessThan(1e-9);
     }
 
     @Test
