@@ -67,8 +67,11 @@ class TrackPaneTest {
         robot.clickOn("#play");
         assertThat(pane.model().playingProperty().get()).isTrue();
         assertThat(robot.lookup("#play").queryAs(Button.class).getText()).isEqualTo("Pause");
+        robot.sleep(600); // the pane's timer plays it on: about 18 frames at 30 per second
         robot.clickOn("#play");
         assertThat(pane.model().playingProperty().get()).isFalse();
+        assertThat(pane.model().frameProperty().get()).isGreaterThan(123);
+        assertThat(scrub.getValue()).isEqualTo(pane.model().frameProperty().get());
 
         Path out = tmp.resolve("out.csv"), direct = tmp.resolve("direct.csv");
         robot.interact(() -> pane.model().export(out));

@@ -87,7 +87,8 @@ public final class TrackPane {
         model.frameProperty().addListener((o, a, b) -> frameChanged());
         model.trailLengthProperty().addListener((o, a, b) -> frameChanged());
         status.textProperty().bind(model.statusProperty());
-        new AnimationTimer() {
+        // runs only while playing: an idle timer would wake the toolkit every frame for nothing
+        AnimationTimer timer = new AnimationTimer() {
             private long last = -1;
 
             @Override
@@ -97,7 +98,20 @@ public final class TrackPane {
                 }
                 last = now;
             }
-        }.start();
+
+            @Override
+            public void stop() {
+                super.stop();
+                last = -1;
+            }
+        };
+        model.playingProperty().addListener((o, a, b) -> {
+            if (b) {
+                timer.start();
+            } else {
+                timer.stop();
+            }
+        });
         trackChanged();
     }
 
