@@ -38,6 +38,11 @@ import org.evojoint.quaternion.Vec3;
  */
 public final class SphereView {
 
+    /**
+     * Whether edges are antialiased (multisampling), unless started with {@code -Devojoint.antialiasing=false}:
+     * Mesa's software renderer takes about twice the CPU time per frame with it (docs/performance.md).
+     */
+    static final boolean ANTIALIASING = Boolean.parseBoolean(System.getProperty("evojoint.antialiasing", "true"));
     private static final double DEFAULT_YAW = -35, DEFAULT_PITCH = -20, DEFAULT_DISTANCE = 5.4;
 
     private final Group layers = new Group();
@@ -83,7 +88,8 @@ public final class SphereView {
         fill.getScope().addAll(key.getScope());
         flat.getScope().addAll(layers, sphere); // the sphere unshaded: an even tint over what lies behind
         Group root = new Group(world, rig, flat, fill);
-        subScene = new SubScene(root, width, height, true, SceneAntialiasing.BALANCED);
+        subScene = new SubScene(root, width, height, true, ANTIALIASING ? SceneAntialiasing.BALANCED
+                : SceneAntialiasing.DISABLED);
         subScene.setCamera(camera);
         subScene.setFill(Color.rgb((SceneColors.BACKGROUND >> 16) & 255, (SceneColors.BACKGROUND >> 8) & 255,
                 SceneColors.BACKGROUND & 255));
