@@ -150,6 +150,9 @@ class Limb3DViewTest {
         assertThat(view.model().readoutProperty().get()).isEqualTo(r);
         robot.interact(() -> view.sphere().resetView());
         assertThat(camera(robot).distanceTo(eye)).isLessThan(1e-9);
+        Vec3 from = new Vec3(-0.3, 0.5, -0.8).normalize();
+        robot.interact(() -> view.sphere().lookFrom(from));
+        assertThat(camera(robot).normalize().distanceTo(from)).as("looks from there").isLessThan(1e-9);
     }
 
     @Test

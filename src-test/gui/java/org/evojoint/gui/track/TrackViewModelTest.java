@@ -105,7 +105,9 @@ class TrackViewModelTest {
         assertThat(exact.get(0)).isEqualTo(t.exactEndpoint(40));
         assertThat(m.trail(TrackViewModel.Kind.NETWORK).get(60)).isEqualTo(t.networkEndpoint(100));
         m.trailLengthProperty().set(5);
-        assertThat(m.trailMesh(TrackViewModel.Kind.RAW, 0.5f).faceCount()).isEqualTo(2 * 5);
+        assertThat(m.trailMesh(TrackViewModel.Kind.RAW, 0.5f).faceCount()).isEqualTo(2 * 6 * 5); // 6 sides, 5 segments
+        m.frameProperty().set(0);
+        assertThat(m.trailMesh(TrackViewModel.Kind.RAW, 0.5f).isEmpty()).isTrue();
     }
 
     @Test

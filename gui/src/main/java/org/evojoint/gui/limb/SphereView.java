@@ -209,6 +209,21 @@ public final class SphereView {
         pitch.setAngle(Math.max(-89, Math.min(89, pitch.getAngle() + dPitch)));
     }
 
+    /**
+     * Turns the camera to look at the sphere's centre from the direction {@code dir}, raised or lowered to at most
+     * 50 degrees from the horizontal (from straight above, what lies far from the top is crowded at the rim),
+     * keeping its distance.
+     */
+    public void lookFrom(Vec3 dir) {
+        if (!dir.isFinite() || dir.norm() < 1e-9) {
+            return;
+        }
+        Vec3 d = dir.normalize();
+        // the camera sits at distance r in direction (cos p sin y, -sin p, cos p cos y) for pitch p and yaw y
+        pitch.setAngle(Math.max(-50, Math.min(50, -Math.toDegrees(Math.asin(d.y())))));
+        yaw.setAngle(Math.toDegrees(Math.atan2(d.x(), d.z())));
+    }
+
     public void zoom(double factor) {
         dolly.setZ(Math.max(-30, Math.min(-1.3, dolly.getZ() * factor)));
     }

@@ -249,6 +249,11 @@ public final class TrackPane {
                 error.getData().add(new XYChart.Data<>(i, t.networkErrorDeg(i)));
             }
             if (sphere != null) {
+                org.evojoint.quaternion.Vec3 mean = org.evojoint.quaternion.Vec3.ZERO;
+                for (int i = 0; i < t.size(); i++) {
+                    mean = mean.plus(t.rawEndpoint(i));
+                }
+                sphere.lookFrom(mean); // the side of the sphere the track keeps to
                 sphere.setLayer("boundary", PatternMeshes.boundary(t.joint().constraint()),
                         Palette.of(SceneColors.BOUNDARY), false);
             }

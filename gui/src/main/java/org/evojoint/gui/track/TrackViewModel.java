@@ -169,9 +169,15 @@ public final class TrackViewModel {
         return out;
     }
 
-    /** {@link #trail} as a ribbon mesh in the colour {@code u}. */
+    /** {@link #trail} as a tube in the colour {@code u} (round, so that it reads from any side); empty below 2 points. */
     public MeshData trailMesh(Kind kind, float u) {
-        return new Meshes().ribbons(trail(kind), TRAIL_WIDTH, 0.003 * (kind.ordinal() + 1), false, u).build();
+        List<Vec3> line = trail(kind);
+        if (line.size() < 2) {
+            return MeshData.EMPTY;
+        }
+        // each kind a little further out, so that coinciding trails (exact = raw while valid) show the outer one
+        double lift = 1 + 0.004 * (kind.ordinal() + 1);
+        return new Meshes().tube(line.stream().map(v -> v.times(lift)).toList(), false, TRAIL_WIDTH / 2, 6, u).build();
     }
 
     /**
