@@ -4,6 +4,8 @@ import java.util.Locale;
 
 import javafx.application.ConditionalFeature;
 import javafx.application.Platform;
+import javafx.beans.binding.Bindings;
+import javafx.beans.property.BooleanProperty;
 import javafx.geometry.Insets;
 import javafx.geometry.Pos;
 import javafx.scene.Node;
@@ -20,6 +22,8 @@ import javafx.scene.image.ImageView;
 import javafx.scene.layout.BorderPane;
 import javafx.scene.layout.HBox;
 import javafx.scene.layout.Pane;
+import javafx.scene.layout.Priority;
+import javafx.scene.layout.Region;
 import javafx.scene.layout.StackPane;
 import javafx.scene.layout.VBox;
 
@@ -153,7 +157,7 @@ public final class Limb3DView {
         model.logScaleProperty().addListener((o, a, b) -> update.run());
         update.run();
         Pane gap = new Pane();
-        HBox.setHgrow(gap, javafx.scene.layout.Priority.ALWAYS);
+        HBox.setHgrow(gap, Priority.ALWAYS);
         HBox scale = new HBox(4, min, gap, max);
         scale.setMaxWidth(180);
         Label key = new Label("limb: grey as posed, green exactly corrected, orange by the net;"
@@ -162,7 +166,7 @@ public final class Limb3DView {
         key.setMaxWidth(330);
         VBox box = new VBox(3, title, bar, scale, key);
         box.setId("legend");
-        box.setMaxSize(350, javafx.scene.layout.Region.USE_PREF_SIZE);
+        box.setMaxSize(350, Region.USE_PREF_SIZE);
         box.setPadding(new Insets(8));
         box.setStyle("-fx-background-color: rgba(255,255,255,0.85); -fx-background-radius: 4;");
         StackPane.setMargin(box, new Insets(10));
@@ -186,7 +190,7 @@ public final class Limb3DView {
         model.worstCountProperty().addListener((o, a, b) -> worst.getValueFactory().setValue(b.intValue()));
         worst.disableProperty().bind(model.arcsProperty().isNotEqualTo(ArcSelection.WORST));
         Label picked = new Label();
-        picked.textProperty().bind(javafx.beans.binding.Bindings.createStringBinding(() ->
+        picked.textProperty().bind(Bindings.createStringBinding(() ->
                 model.pickedProperty().get() < 0 ? "click a test pattern to pick it"
                         : "picked test pattern " + model.pickedProperty().get(), model.pickedProperty()));
         ToggleButton dragMode = new ToggleButton("Drag limb");
@@ -249,7 +253,7 @@ public final class Limb3DView {
         difference.setText(r.difference());
     }
 
-    private static CheckBox check(String text, String id, javafx.beans.property.BooleanProperty p) {
+    private static CheckBox check(String text, String id, BooleanProperty p) {
         CheckBox c = new CheckBox(text);
         c.setId(id);
         c.selectedProperty().bindBidirectional(p);

@@ -1,6 +1,7 @@
 package org.evojoint.gui.limb;
 
 import java.util.Arrays;
+import java.util.stream.IntStream;
 
 import javafx.beans.property.BooleanProperty;
 import javafx.beans.property.DoubleProperty;
@@ -144,7 +145,7 @@ public final class LimbViewModel {
         }
         return switch (arcs.get()) {
             case NONE -> new int[0];
-            case ALL -> java.util.stream.IntStream.range(0, s.testCount()).filter(i -> !s.valid(i)).toArray();
+            case ALL -> IntStream.range(0, s.testCount()).filter(i -> !s.valid(i)).toArray();
             case WORST -> Arrays.copyOf(s.byDecreasingError(), Math.min(Math.max(0, worstCount.get()), s.testCount()));
             case PICKED -> picked.get() >= 0 && picked.get() < s.testCount() ? new int[] {picked.get()} : new int[0];
         };

@@ -1,5 +1,6 @@
 package org.evojoint.gui.limb;
 
+import org.evojoint.constraint.Constraint;
 import org.evojoint.quaternion.Vec3;
 
 /**
@@ -99,7 +100,7 @@ public final class PatternMeshes {
     }
 
     /** The boundary of {@code c} as a closed tube. */
-    public static MeshData boundary(org.evojoint.constraint.Constraint c) {
+    public static MeshData boundary(Constraint c) {
         return new Meshes().tube(SphereGeometry.boundary(c), true, BOUNDARY_RADIUS, 6, 0.5f).build();
     }
 }

@@ -7,6 +7,7 @@ import java.util.Locale;
 import javafx.animation.AnimationTimer;
 import javafx.application.ConditionalFeature;
 import javafx.application.Platform;
+import javafx.beans.binding.Bindings;
 import javafx.geometry.Insets;
 import javafx.geometry.Pos;
 import javafx.scene.Node;
@@ -24,10 +25,13 @@ import javafx.scene.layout.Priority;
 import javafx.scene.layout.StackPane;
 import javafx.scene.layout.VBox;
 import javafx.stage.FileChooser;
+import javafx.util.StringConverter;
 
 import org.evojoint.correction.CorrectionComparison;
 import org.evojoint.quaternion.Quaternion;
+import org.evojoint.quaternion.Vec3;
 
+import org.evojoint.gui.limb.MeshData;
 import org.evojoint.gui.limb.Palette;
 import org.evojoint.gui.limb.PatternMeshes;
 import org.evojoint.gui.limb.SceneColors;
@@ -173,7 +177,7 @@ public final class TrackPane {
     private Node timeline() {
         Button play = new Button("Play");
         play.setId("play");
-        play.textProperty().bind(javafx.beans.binding.Bindings.when(model.playingProperty()).then("Pause")
+        play.textProperty().bind(Bindings.when(model.playingProperty()).then("Pause")
                 .otherwise("Play"));
         play.setOnAction(e -> {
             if (model.playingProperty().get()) {
@@ -201,7 +205,7 @@ public final class TrackPane {
         speed.setId("speed");
         speed.getItems().setAll(0.1, 0.25, 0.5, 1.0, 2.0, 4.0);
         speed.setValue(1.0);
-        speed.setConverter(new javafx.util.StringConverter<>() {
+        speed.setConverter(new StringConverter<>() {
             @Override
             public String toString(Double d) {
                 return d == null ? "" : "x" + (d == Math.rint(d) ? Integer.toString(d.intValue()) : d.toString());
@@ -249,7 +253,7 @@ public final class TrackPane {
                 error.getData().add(new XYChart.Data<>(i, t.networkErrorDeg(i)));
             }
             if (sphere != null) {
-                org.evojoint.quaternion.Vec3 mean = org.evojoint.quaternion.Vec3.ZERO;
+                Vec3 mean = Vec3.ZERO;
                 for (int i = 0; i < t.size(); i++) {
                     mean = mean.plus(t.rawEndpoint(i));
                 }
@@ -298,7 +302,7 @@ public final class TrackPane {
         Palette trails = Palette.of(SceneColors.RAW, SceneColors.EXACT, SceneColors.NETWORK);
         for (TrackViewModel.Kind k : TrackViewModel.Kind.values()) {
             sphere.setLayer("trail-" + k.name().toLowerCase(Locale.ROOT), t == null
-                    ? org.evojoint.gui.limb.MeshData.EMPTY : model.trailMesh(k, trails.u(k.ordinal())), trails, false);
+                    ? MeshData.EMPTY : model.trailMesh(k, trails.u(k.ordinal())), trails, false);
         }
     }
 
