@@ -169,6 +169,10 @@ class LimbViewModelTest {
         assertThat(s.hasNet()).isFalse();
         MeshData mesh = m.testMeshProperty().get();
         assertThat(PatternMeshes.ERROR_PALETTE.index(mesh.faceU(0))).isEqualTo(Palette.RAMP);
+        int[] order = s.byDecreasingError();
+        assertThat(s.testEndpoint(order[0]).angleTo(s.idealEndpoint(order[0])))
+                .isGreaterThanOrEqualTo(s.testEndpoint(order[1]).angleTo(s.idealEndpoint(order[1])));
+        assertThat(s.valid(order[order.length - 1])).isTrue(); // valid patterns need no correction: last
         m.dragTo(Vec3.X);
         assertThat(m.readoutProperty().get().hasNet()).isFalse();
         assertThat(m.readoutProperty().get().verdict()).startsWith("exact: invalid");

@@ -3,6 +3,7 @@ package org.evojoint.gui.limb;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import java.util.stream.IntStream;
 
 import org.evojoint.constraint.Joint;
 import org.evojoint.correction.CorrectionComparison;
@@ -194,16 +195,17 @@ public final class LimbScene {
         return validation.clone();
     }
 
-    /** The test patterns ordered by decreasing error (by index without a net). */
+    /**
+     * The test patterns ordered by decreasing network error; without a net, by decreasing exact correction (the
+     * farthest outside the constraint first), the worst a net could do on them.
+     */
     public int[] byDecreasingError() {
-        Integer[] idx = new Integer[testCount()];
-        for (int i = 0; i < idx.length; i++) {
-            idx[i] = i;
+        double[] key = new double[testCount()];
+        for (int i = 0; i < key.length; i++) {
+            key[i] = hasNet ? errors[i] : testEndpoint(i).angleTo(idealEndpoint(i));
         }
-        if (hasNet) {
-            Arrays.sort(idx, (a, b) -> Double.compare(errors[b], errors[a]));
-        }
-        return Arrays.stream(idx).mapToInt(Integer::intValue).toArray();
+        return IntStream.range(0, key.length).boxed().sorted((a, b) -> Double.compare(key[b], key[a]))
+                .mapToInt(Integer::intValue).toArray();
     }
 
     private void requireNet() {
