@@ -6,6 +6,7 @@ import javafx.application.ConditionalFeature;
 import javafx.application.Platform;
 import javafx.beans.binding.Bindings;
 import javafx.beans.property.BooleanProperty;
+import javafx.beans.property.ReadOnlyObjectProperty;
 import javafx.geometry.Insets;
 import javafx.geometry.Pos;
 import javafx.scene.Node;
@@ -98,11 +99,11 @@ public final class Limb3DView {
     }
 
     private void bindScene() {
-        model.testMeshProperty().addListener((o, a, b) -> showPatterns());
-        model.trainingMeshProperty().addListener((o, a, b) -> showPatterns());
-        model.validationMeshProperty().addListener((o, a, b) -> showPatterns());
-        model.arcMeshProperty().addListener((o, a, b) -> showPatterns());
-        model.boundaryMeshProperty().addListener((o, a, b) -> showPatterns());
+        layer(TEST, model.testMeshProperty(), PatternMeshes.ERROR_PALETTE, true);
+        layer(TRAINING, model.trainingMeshProperty(), Palette.of(SceneColors.TRAINING), false);
+        layer(VALIDATION, model.validationMeshProperty(), Palette.of(SceneColors.VALIDATION), false);
+        layer(ARCS, model.arcMeshProperty(), PatternMeshes.ARC_PALETTE, false);
+        layer(BOUNDARY, model.boundaryMeshProperty(), Palette.of(SceneColors.BOUNDARY), false);
         model.readoutProperty().addListener((o, a, b) -> showLimbs());
         sphere.setOnLimbDrag(model::dragTo);
         sphere.setOnPick(hit -> {
@@ -110,17 +111,13 @@ public final class Limb3DView {
                 model.pickFace(Integer.parseInt(hit[1]));
             }
         });
-        showPatterns();
         showLimbs();
     }
 
-    private void showPatterns() {
-        Palette one = Palette.of(SceneColors.TRAINING);
-        sphere.setLayer(BOUNDARY, model.boundaryMeshProperty().get(), Palette.of(SceneColors.BOUNDARY), false);
-        sphere.setLayer(TEST, model.testMeshProperty().get(), PatternMeshes.ERROR_PALETTE, true);
-        sphere.setLayer(TRAINING, model.trainingMeshProperty().get(), one, false);
-        sphere.setLayer(VALIDATION, model.validationMeshProperty().get(), Palette.of(SceneColors.VALIDATION), false);
-        sphere.setLayer(ARCS, model.arcMeshProperty().get(), PatternMeshes.ARC_PALETTE, false);
+    /** Shows the mesh of {@code p} as the layer {@code name}, again whenever it changes (and only that layer). */
+    private void layer(String name, ReadOnlyObjectProperty<MeshData> p, Palette palette, boolean pickable) {
+        p.addListener((o, a, b) -> sphere.setLayer(name, b, palette, pickable));
+        sphere.setLayer(name, p.get(), palette, pickable);
     }
 
     private void showLimbs() {

@@ -49,6 +49,7 @@ public final class SphereView {
     private final Group limbs = new Group();
     private final Group world = new Group();
     private final Map<String, MeshView> meshes = new LinkedHashMap<>();
+    private final Map<String, Palette> palettes = new LinkedHashMap<>();
     private final Map<String, Cylinder> limbNodes = new LinkedHashMap<>();
     private final Map<String, Sphere> limbEnds = new LinkedHashMap<>();
     private final AmbientLight flat = new AmbientLight(Color.WHITE);
@@ -143,9 +144,11 @@ public final class SphereView {
         m.getPoints().setAll(mesh.points());
         m.getTexCoords().setAll(mesh.texCoords());
         m.getFaces().setAll(mesh.faces());
-        PhongMaterial mat = new PhongMaterial(Color.WHITE);
-        mat.setDiffuseMap(image(palette));
-        v.setMaterial(mat);
+        if (palettes.put(name, palette) != palette) { // a new texture only for a new palette: trails change per frame
+            PhongMaterial mat = new PhongMaterial(Color.WHITE);
+            mat.setDiffuseMap(image(palette));
+            v.setMaterial(mat);
+        }
         v.setMouseTransparent(!pickable);
         v.setVisible(!mesh.isEmpty());
     }

@@ -48,6 +48,9 @@ import org.evojoint.gui.workspace.Workspace;
 public final class TrackPane {
 
     private static final double LIMB_RADIUS = 0.018;
+    /** The trails' colours, one per {@link TrackViewModel.Kind}. */
+    private static final Palette TRAILS = Palette.of(SceneColors.RAW, SceneColors.EXACT, SceneColors.NETWORK);
+    private static final Palette BOUNDARY = Palette.of(SceneColors.BOUNDARY);
     /** Frames drawn per chart series at most: a long track is thinned evenly (the cursor still finds any frame). */
     static final int CHART_POINTS = 1500;
 
@@ -259,7 +262,7 @@ public final class TrackPane {
                 }
                 sphere.lookFrom(mean); // the side of the sphere the track keeps to
                 sphere.setLayer("boundary", PatternMeshes.boundary(t.joint().constraint()),
-                        Palette.of(SceneColors.BOUNDARY), false);
+                        BOUNDARY, false);
             }
         }
         frameChanged();
@@ -299,10 +302,9 @@ public final class TrackPane {
         sphere.setLimb("raw", t == null ? null : t.rawEndpoint(f), SceneColors.RAW, LIMB_RADIUS);
         sphere.setLimb("exact", t == null ? null : t.exactEndpoint(f), SceneColors.EXACT, LIMB_RADIUS * 0.8);
         sphere.setLimb("net", t == null ? null : t.networkEndpoint(f), SceneColors.NETWORK, LIMB_RADIUS * 0.6);
-        Palette trails = Palette.of(SceneColors.RAW, SceneColors.EXACT, SceneColors.NETWORK);
         for (TrackViewModel.Kind k : TrackViewModel.Kind.values()) {
             sphere.setLayer("trail-" + k.name().toLowerCase(Locale.ROOT), t == null
-                    ? MeshData.EMPTY : model.trailMesh(k, trails.u(k.ordinal())), trails, false);
+                    ? MeshData.EMPTY : model.trailMesh(k, TRAILS.u(k.ordinal())), TRAILS, false);
         }
     }
 
