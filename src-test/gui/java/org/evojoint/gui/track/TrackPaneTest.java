@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
 
 import javafx.application.ConditionalFeature;
 import javafx.application.Platform;
@@ -22,6 +23,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.testfx.api.FxRobot;
 import org.testfx.framework.junit5.ApplicationExtension;
 import org.testfx.framework.junit5.Start;
+import org.testfx.util.WaitForAsyncUtils;
 
 import org.evojoint.gui.limb.LimbFixtures;
 
@@ -67,10 +69,10 @@ class TrackPaneTest {
         robot.clickOn("#play");
         assertThat(pane.model().playingProperty().get()).isTrue();
         assertThat(robot.lookup("#play").queryAs(Button.class).getText()).isEqualTo("Pause");
-        robot.sleep(600); // the pane's timer plays it on: about 18 frames at 30 per second
+        // the pane's timer plays it on, 30 frames per second of wall time
+        WaitForAsyncUtils.waitFor(10, TimeUnit.SECONDS, () -> pane.model().frameProperty().get() > 123);
         robot.clickOn("#play");
         assertThat(pane.model().playingProperty().get()).isFalse();
-        assertThat(pane.model().frameProperty().get()).isGreaterThan(123);
         assertThat(scrub.getValue()).isEqualTo(pane.model().frameProperty().get());
 
         Path out = tmp.resolve("out.csv"), direct = tmp.resolve("direct.csv");
