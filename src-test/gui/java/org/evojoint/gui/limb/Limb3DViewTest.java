@@ -156,6 +156,25 @@ class Limb3DViewTest {
     }
 
     @Test
+    void clickingATestPatternPicksItAndShowsItsArcs(FxRobot robot) {
+        LimbScene s = view.model().sceneProperty().get();
+        Vec3 eye = camera(robot).normalize();
+        int best = 0;
+        for (int i = 1; i < s.testCount(); i++) {
+            if (s.testEndpoint(i).dot(eye) > s.testEndpoint(best).dot(eye)) {
+                best = i; // the pattern nearest the middle of the picture: nothing in front of it
+            }
+        }
+        Point2D[] origin = new Point2D[1];
+        robot.interact(() -> origin[0] = view.sphere().subScene().localToScreen(0, 0));
+        robot.clickOn(project(robot, s.testEndpoint(best)).add(origin[0]), MouseButton.PRIMARY);
+        int picked = view.model().pickedProperty().get();
+        assertThat(picked).isNotNegative();
+        assertThat(Math.toDegrees(s.testEndpoint(picked).angleTo(s.testEndpoint(best)))).isLessThan(1.5);
+        assertThat(view.model().arcsProperty().get()).isEqualTo(ArcSelection.PICKED);
+    }
+
+    @Test
     void theSphereIsDrawnWhereNothingElseIs(FxRobot robot) {
         WritableImage img = shot(robot);
         Point2D centre = project(robot, Vec3.ZERO);
