@@ -90,6 +90,10 @@ class TrackViewModelTest {
         m.play();
         m.advance(0.1);
         assertThat(m.frameProperty().get()).isEqualTo(103);
+        m.frameProperty().set(1000);
+        assertThat(m.frameProperty().get()).isEqualTo(239);
+        m.frameProperty().set(-5);
+        assertThat(m.frameProperty().get()).isZero();
     }
 
     @Test
@@ -147,6 +151,7 @@ class TrackViewModelTest {
         Path bad = tmp.resolve("bad.csv");
         Files.writeString(bad, "frame,w,x,y,z\n0,1,0,0,0\n1,2,0,0,0\n");
         TrackViewModel m = opened();
+        m.frameProperty().set(100);
         m.open(bad);
         assertThat(m.trackProperty().get()).isNull();
         assertThat(m.statusProperty().get()).contains("bad.csv").contains("line 3").doesNotContain("\n")
@@ -154,6 +159,7 @@ class TrackViewModelTest {
         m.normalizeProperty().set(true);
         m.open(bad);
         assertThat(m.trackProperty().get().size()).isEqualTo(2);
+        assertThat(m.frameProperty().get()).as("the frame shown before, clamped to this track").isEqualTo(1);
         m.export(tmp.resolve("norm.csv"));
         assertThat(m.statusProperty().get()).startsWith("wrote");
     }

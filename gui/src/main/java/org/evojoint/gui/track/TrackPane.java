@@ -202,7 +202,7 @@ public final class TrackPane {
             }
         });
         model.frameProperty().addListener((o, a, b) -> scrub.setValue(b.intValue()));
-        model.trackProperty().addListener((o, a, b) -> scrub.setMax(b == null ? 1 : Math.max(1, b.size() - 1)));
+        model.trackProperty().addListener((o, a, b) -> scrub.setMax(b == null ? 1 : Math.max(0, b.size() - 1)));
         scrub.disableProperty().bind(model.trackProperty().isNull());
         ChoiceBox<Double> speed = new ChoiceBox<>();
         speed.setId("speed");

@@ -62,6 +62,12 @@ public final class TrackViewModel {
     public TrackViewModel(Workspace workspace) {
         this.workspace = workspace;
         frame.addListener((o, a, b) -> {
+            Track t = track.get();
+            int last = t == null ? 0 : t.size() - 1;
+            if (b.intValue() < 0 || b.intValue() > last) {
+                frame.set(Math.max(0, Math.min(last, b.intValue()))); // a frame the track has
+                return;
+            }
             if (!stepping) {
                 cursor = b.intValue(); // scrubbed: play on from there
             }
@@ -209,7 +215,7 @@ public final class TrackViewModel {
         return track.getReadOnlyProperty();
     }
 
-    /** The frame shown, from 0 to the track's size minus 1; set it to scrub. */
+    /** The frame shown, from 0 to the track's size minus 1 (other values are clamped to that); set it to scrub. */
     public IntegerProperty frameProperty() {
         return frame;
     }
