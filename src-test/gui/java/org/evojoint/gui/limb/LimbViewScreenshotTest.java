@@ -71,7 +71,7 @@ class LimbViewScreenshotTest {
             m.showTrainingProperty().set(true);
             m.showValidationProperty().set(true);
             m.twistDegProperty().set(30);
-            m.dragTo(new Vec3(0.2, -0.3, 0.93));
+            m.dragTo(new Vec3(-0.8, 0.3, 0.5));
         });
         robot.interact(() -> img[1] = view.node().snapshot(new SnapshotParameters(), null));
         LimbFixtures.png(img[1], Path.of("target/screenshots/limb-view-irregular.png"));

@@ -43,6 +43,8 @@ public final class SphereView {
      * Mesa's software renderer takes about twice the CPU time per frame with it (docs/performance.md).
      */
     static final boolean ANTIALIASING = Boolean.parseBoolean(System.getProperty("evojoint.antialiasing", "true"));
+    /** The radius of the knob at a limb's end. */
+    private static final double KNOB = 0.028;
     private static final double DEFAULT_YAW = -35, DEFAULT_PITCH = -20, DEFAULT_DISTANCE = 5.4;
 
     private final Group layers = new Group();
@@ -177,7 +179,7 @@ public final class SphereView {
             return cyl;
         });
         Sphere knob = limbEnds.computeIfAbsent(name, n -> {
-            Sphere s = new Sphere(radius * 2.2, 16);
+            Sphere s = new Sphere(KNOB, 16); // one size for all: a thin limb's knob would hide in a thick one's
             s.setMaterial(paint);
             s.setMouseTransparent(true);
             limbs.getChildren().add(s);
