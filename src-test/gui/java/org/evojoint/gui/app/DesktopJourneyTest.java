@@ -56,7 +56,7 @@ class DesktopJourneyTest {
     @Test
     void openRunPauseResumeInspectExportAndOpenACliRun(FxRobot robot) throws Exception {
         assertThat(window.tabs().getTabs()).extracting(t -> t.getId())
-                .containsExactly("setup", "run", "genome", "dataset");
+                .containsExactly("setup", "run", "genome", "limb", "dataset", "track");
 
         robot.interact(() -> {
             assertThat(window.model().newFromSample(AppFixtures.sample("regular-cone-20.json"))).isTrue();

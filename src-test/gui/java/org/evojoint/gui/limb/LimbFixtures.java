@@ -18,8 +18,8 @@ import org.evojoint.netfile.NetFile;
 
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.workspace.ShownDataset;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownDataset;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 
 /** The bundled samples as the 3D views' tests show them, and PNG snapshots for looking at what they drew. */

@@ -13,7 +13,7 @@ import org.junit.jupiter.api.Test;
 
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 
 /** The limb view's model without the toolkit, on the bundled samples. */

@@ -19,8 +19,8 @@ import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.netfile.NetFile;
 
 import org.evojoint.gui.common.Background;
-import org.evojoint.gui.workspace.ShownDataset;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownDataset;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 
 /**

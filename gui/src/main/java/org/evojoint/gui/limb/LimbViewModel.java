@@ -23,8 +23,8 @@ import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.Vec3;
 
 import org.evojoint.gui.common.ErrorMessages;
-import org.evojoint.gui.workspace.ShownDataset;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownDataset;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 
 /**

@@ -25,7 +25,7 @@ import org.evojoint.quaternion.Vec3;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.limb.MeshData;
 import org.evojoint.gui.limb.Meshes;
-import org.evojoint.gui.workspace.ShownNet;
+import org.evojoint.gui.shown.ShownNet;
 import org.evojoint.gui.workspace.Workspace;
 
 /**
