@@ -46,6 +46,8 @@ public final class Screenshots {
 
     private static final long RUN_TIMEOUT_SECONDS = 300;
     private static final long SETTLE_MILLIS = 1500;
+    /** The window's views (set on the FX thread by {@link #open}, read after it). */
+    private static volatile Views views;
 
     private Screenshots() {
     }
@@ -92,6 +94,7 @@ public final class Screenshots {
             for (int i = 0; i < tabs; i++) {
                 int index = i;
                 Tab tab = fx(() -> window.tabs().getTabs().get(index));
+                prepare(tab.getId(), project, model);
                 fx(() -> {
                     window.tabs().getSelectionModel().select(tab);
                     return true;
@@ -106,6 +109,26 @@ public final class Screenshots {
             delete(scratch);
         }
         System.exit(0);
+    }
+
+    /**
+     * Before the 3D view: the bundled irregular shoulder's net (trained with the full Table I budget, unlike the
+     * short run above) with a dataset of its joint, which the dataset view shows too; before the track view, the
+     * sample track through that net.
+     */
+    private static void prepare(String tabId, Path project, MainViewModel model) throws Exception {
+        Path samples = project.resolve("samples");
+        if (tabId.equals("limb")) {
+            check(fx(() -> model.openNet(samples.resolve("nets").resolve("irregular-shoulder.net.json"))), model);
+        } else if (tabId.equals("track")) {
+            fx(() -> {
+                views.track().model().open(samples.resolve("tracks").resolve("shoulder-circuit.csv"));
+                return true;
+            });
+        } else {
+            return;
+        }
+        Thread.sleep(4 * SETTLE_MILLIS); // a dataset, a batch evaluation or a track correction on the background
     }
 
     private static MainWindow open(Path scratch) {
@@ -146,7 +169,7 @@ public final class Screenshots {
         MainViewModel model = new MainViewModel(ws, none, new RecentFiles(scratch.resolve("recent.json")),
                 scratch, Clock.systemDefaultZone(), 0);
         MainWindow window = new MainWindow(model, none, stage, null);
-        Views.install(window);
+        views = Views.install(window);
         stage.setScene(new Scene(window.root(), MainWindow.WIDTH, MainWindow.HEIGHT));
         stage.show();
         return window;

@@ -8,24 +8,26 @@ import org.evojoint.gui.setup.view.SetupPane;
 import org.evojoint.gui.track.TrackPane;
 import org.evojoint.gui.workspace.Workspace;
 
-/** The application's views, one tab each, in the order of a session: set up, run, inspect. */
-final class Views {
-
-    private Views() {
-    }
+/**
+ * The application's views, one tab each, in the order of a session: set up, run, inspect the genome, look at the
+ * corrections in 3D, the dataset, a track.
+ */
+record Views(SetupPane setup, RunPane run, GenomeView genome, Limb3DView limb, DatasetPane dataset,
+             TrackPane track) {
 
     /** Adds every view to {@code window} over its workspace. */
-    static void install(MainWindow window) {
+    static Views install(MainWindow window) {
         Workspace ws = window.workspace();
-        SetupPane setup = new SetupPane(ws);
-        window.addView("Setup", "setup", setup.node());
-        window.addPendingEditCommitter(setup::commitPendingEdit);
-        RunPane run = new RunPane(ws);
-        run.setRunOpener(window.model()::openRunDirectory);
-        window.addView("Run", "run", run.node());
-        window.addView("Genome and network", "genome", new GenomeView(ws).node());
-        window.addView("3D limb", "limb", new Limb3DView(ws).node());
-        window.addView("Dataset", "dataset", new DatasetPane(ws).node());
-        window.addView("Track", "track", new TrackPane(ws).node());
+        Views v = new Views(new SetupPane(ws), new RunPane(ws), new GenomeView(ws), new Limb3DView(ws),
+                new DatasetPane(ws), new TrackPane(ws));
+        window.addView("Setup", "setup", v.setup.node());
+        window.addPendingEditCommitter(v.setup::commitPendingEdit);
+        v.run.setRunOpener(window.model()::openRunDirectory);
+        window.addView("Run", "run", v.run.node());
+        window.addView("Genome and network", "genome", v.genome.node());
+        window.addView("3D limb", "limb", v.limb.node());
+        window.addView("Dataset", "dataset", v.dataset.node());
+        window.addView("Track", "track", v.track.node());
+        return v;
     }
 }
