@@ -43,6 +43,21 @@ class LimbViewModelTest {
                 Palette.errorRamp().indexOn(s.error(i), s.minError(), s.maxError()));
     }
 
+    /** The status line gives the test split's metrics, the very figures the run recorded in the net file. */
+    @Test
+    void theTestSplitsMetricsAreThoseTheNetFileRecorded() {
+        LimbViewModel m = new LimbViewModel(LimbFixtures.workspace("regular-cone-20", true, true));
+        var recorded = LimbFixtures.net("regular-cone-20").net().provenance().path("metrics").path("test");
+        var report = m.sceneProperty().get().testReport().orElseThrow();
+        assertThat(report.patterns()).isEqualTo(recorded.path("patterns").asInt());
+        assertThat(report.meanPythagorean()).isEqualTo(recorded.path("meanPythagorean").asDouble());
+        assertThat(report.mse()).isEqualTo(recorded.path("mse").asDouble());
+        assertThat(report.confusion().accuracy()).isEqualTo(recorded.path("confusion").path("accuracy").asDouble());
+        assertThat(m.statusProperty().get())
+                .startsWith("test split (1000 patterns): mean endpoint error 0.0083 (max 0.0695), MSE 1.48e-05")
+                .contains("validity accuracy 98.3 %");
+    }
+
     @Test
     void errorsAndCorrectionsAreTheCoresForEachPattern() {
         var w = LimbFixtures.workspace("irregular-shoulder", true, true);

@@ -2,7 +2,9 @@ package org.evojoint.gui.limb;
 
 import java.util.Arrays;
 import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.stream.IntStream;
 
 import org.evojoint.constraint.Joint;
@@ -10,6 +12,8 @@ import org.evojoint.correction.CorrectionComparison;
 import org.evojoint.correction.NetworkCorrector;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.PatternSet;
+import org.evojoint.metrics.ErrorReport;
+import org.evojoint.metrics.Metrics;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.Vec3;
@@ -31,9 +35,12 @@ public final class LimbScene {
     private final boolean[] valid;
     private final boolean hasNet;
     private final double minError, maxError;
+    private final ErrorReport testReport; // null: no net or no test patterns
 
     private LimbScene(Joint joint, String label, boolean hasNet, double[] test, double[] ideal, double[] network,
-                      double[] errors, boolean[] valid, double[] training, double[] validation) {
+                      double[] errors, boolean[] valid, double[] training, double[] validation,
+                      ErrorReport testReport) {
+        this.testReport = testReport;
         this.joint = joint;
         this.label = label;
         this.boundary = List.copyOf(SphereGeometry.boundary(joint.constraint()));
@@ -64,7 +71,7 @@ public final class LimbScene {
         Vec3 axis = joint.limb().restDirection();
         if (dataset == null) {
             return new LimbScene(joint, label, net != null, new double[0], new double[0], new double[0],
-                    new double[0], new boolean[0], new double[0], new double[0]);
+                    new double[0], new boolean[0], new double[0], new double[0], null);
         }
         PatternSet t = dataset.test();
         int n = t.size();
@@ -88,8 +95,11 @@ public final class LimbScene {
                 valid[i] = c.valid();
             }
         }
+        // the test split's metrics exactly as evojoint eval computes and prints them
+        ErrorReport report = net != null && n > 0 ? Metrics.evaluate(net.network(), t, net.target(),
+                net.inputMode(), net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG) : null;
         return new LimbScene(joint, label, net != null, test, ideal, network, errors, valid,
-                endpoints(dataset.train(), axis), endpoints(dataset.validation(), axis));
+                endpoints(dataset.train(), axis), endpoints(dataset.validation(), axis), report);
     }
 
     /** The patterns' orientations normalised as the CLI's correction normalises them, component-major. */
@@ -121,6 +131,23 @@ public final class LimbScene {
 
     private static Vec3 get(double[] a, int i) {
         return new Vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
+    }
+
+    /** The net's metrics on the test split, as {@code evojoint eval} reports them; empty without a net or patterns. */
+    public Optional<ErrorReport> testReport() {
+        return Optional.ofNullable(testReport);
+    }
+
+    /** {@link #testReport()} in one line, or "" when there is none. */
+    public String testSummary() {
+        if (testReport == null) {
+            return "";
+        }
+        ErrorReport r = testReport;
+        return String.format(Locale.ROOT, "test split (%d patterns): mean endpoint error %.4f (max %.4f), "
+                + "MSE %.3g, mean angle %.2f deg; validity accuracy %.1f %% at %.2g deg, as evojoint eval reports",
+                r.patterns(), r.meanPythagorean(), r.maxPythagorean(), r.mse(), r.meanAngularDeg(),
+                100 * r.confusion().accuracy(), r.thresholdDeg());
     }
 
     public Joint joint() {

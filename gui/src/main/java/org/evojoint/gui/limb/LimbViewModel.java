@@ -118,7 +118,7 @@ public final class LimbViewModel {
         corrector = c;
         picked.set(-1);
         scene.set(s);
-        status.set(message);
+        status.set(!message.isEmpty() || s == null ? message : s.testSummary());
         boundaryMesh.set(s == null ? MeshData.EMPTY : PatternMeshes.boundary(s));
         rebuildPatterns();
         rebuildArcs();
