@@ -10,7 +10,9 @@ import java.util.stream.Stream;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
+import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.Split;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.Background;
@@ -137,6 +139,32 @@ class MainViewModelTest {
         model.openNet(AppFixtures.samples().resolve("nets/regular-cone-20.net.json"));
 
         assertThat(ws.datasetProperty().get()).isSameAs(shown);
+    }
+
+    /** File, Open dataset: the patterns of a dataset file, for the shown net's joint, as eval NET --data reads them. */
+    @Test
+    void aDatasetFileIsShownForTheNetsJoint() {
+        Path csv = dir.resolve("patterns.csv");
+        RunConfig c = ConfigReader.read(AppFixtures.sample("irregular-shoulder.json"));
+        Dataset written = DatasetGenerator.generate(c.joint(), c.dataset().toBuilder().train(40).validation(20)
+                .test(30).build());
+        DatasetCsv.write(written, csv);
+        model.newConfiguration();
+        model.openNet(AppFixtures.samples().resolve("nets/irregular-shoulder.net.json"));
+
+        assertThat(model.openDataset(csv)).isTrue();
+
+        assertThat(ws.datasetProperty().get().dataset()).isEqualTo(written);
+        assertThat(ws.datasetProperty().get().label()).isEqualTo("patterns.csv");
+        assertThat(ws.datasetProperty().get().joint().limb()).isEqualTo(c.joint().limb()); // the net's, not New's Y
+    }
+
+    @Test
+    void aDatasetFileNeedsAJoint() {
+        ws.setup().coneRadiusDegProperty().set(-3);
+        assertThat(model.openDataset(dir.resolve("patterns.csv"))).isFalse();
+        assertThat(model.statusProperty().get()).endsWith("open a net or a valid configuration first: a dataset file"
+                + " holds the patterns, not the joint they are for");
     }
 
     @Test

@@ -71,7 +71,7 @@ class MainWindowTest {
         assertThat(bar(robot).getMenus()).extracting(Menu::getText).containsExactly("File", "Run", "View", "Help");
         assertThat(menu(robot, "File").getItems()).extracting(MenuItem::getText).containsExactly("New",
                 "New from sample", "Open configuration...", "Save", "Save as...", null, "Open run directory...",
-                "Open net...", "Export net...", null, "Recent files", null, "Quit");
+                "Open net...", "Open dataset...", "Export net...", null, "Recent files", null, "Quit");
         assertThat(menu(robot, "Run").getItems()).extracting(MenuItem::getText)
                 .containsExactly("Start...", "Pause", "Resume", "Stop");
         assertThat(menu(robot, "Help").getItems()).extracting(MenuItem::getText)

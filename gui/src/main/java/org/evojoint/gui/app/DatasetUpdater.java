@@ -8,6 +8,7 @@ import java.util.function.Supplier;
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.config.RunConfig;
 import org.evojoint.constraint.Joint;
+import org.evojoint.constraint.Limb;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
@@ -78,6 +79,15 @@ final class DatasetUpdater {
     void runOpened(RunConfig config, Path csv) {
         submit(0, JointKey.of(config.limbAxis(), config.constraint()), config.dataset(), () -> DatasetCsv.read(csv),
                 config.joint(), csv.toString());
+    }
+
+    /**
+     * Reads a dataset file (as {@code evojoint dataset} writes it) as patterns of the joint of {@code limbAxis} and
+     * {@code constraint}, as {@code evojoint eval NET --data FILE} reads it for the net's joint.
+     */
+    void fileOpened(Path csv, Vec3 limbAxis, ConstraintConfig constraint) {
+        Joint j = new Joint(Limb.along(limbAxis), constraint.build());
+        submit(0, JointKey.of(limbAxis, constraint), null, () -> DatasetCsv.read(csv), j, csv.getFileName().toString());
     }
 
     /**

@@ -56,6 +56,8 @@ final class MainMenus {
                         () -> dialogs.openDirectory("Open run directory").ifPresent(model::openRunDirectory)),
                 item("open-net", "Open net...", Shortcut.OPEN_NET,
                         () -> dialogs.openFile("Open net").ifPresent(model::openNet)),
+                item("open-dataset", "Open dataset...", null,
+                        () -> dialogs.openFile("Open dataset").ifPresent(model::openDataset)),
                 export,
                 new SeparatorMenuItem(),
                 recent,

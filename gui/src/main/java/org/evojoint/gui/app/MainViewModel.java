@@ -16,6 +16,7 @@ import javafx.beans.property.ReadOnlyStringWrapper;
 import javafx.collections.FXCollections;
 import javafx.collections.ObservableList;
 
+import org.evojoint.config.RunConfig;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.gui.common.ErrorMessages;
 import org.evojoint.gui.setup.SetupViewModel;
@@ -207,6 +208,26 @@ public final class MainViewModel {
         datasets.netOpened(net, label);
         remember(file);
         return info("opened the net " + file);
+    }
+
+    /**
+     * Shows the patterns of a dataset file (as {@code evojoint dataset} writes it), for the shown net's joint, or
+     * the edited configuration's when no net is shown: the 3D view then evaluates the net on them, as
+     * {@code evojoint eval NET --data FILE} does. A dataset file holds patterns, not the joint they were made for.
+     */
+    public boolean openDataset(Path csv) {
+        ShownNet net = workspace.netProperty().get();
+        if (net != null) {
+            datasets.fileOpened(csv, net.net().limbAxis(), net.net().constraint());
+        } else {
+            RunConfig config = setup.config().orElse(null);
+            if (config == null) {
+                return fail(csv + ": open a net or a valid configuration first: a dataset file holds the patterns,"
+                        + " not the joint they are for");
+            }
+            datasets.fileOpened(csv, config.limbAxis(), config.constraint());
+        }
+        return info("reading the dataset " + csv + (net != null ? " for the joint of " + net.label() : ""));
     }
 
     private boolean load(Path file) {
