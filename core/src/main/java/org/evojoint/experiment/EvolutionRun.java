@@ -254,6 +254,18 @@ public final class EvolutionRun implements AutoCloseable {
      */
     public EvolutionResult run(int threads, EvolutionListener listener, RunControl control)
             throws InterruptedException {
+        return run(threads, listener, control, true);
+    }
+
+    /**
+     * {@link #run(int, EvolutionListener, RunControl)}, with the wall times and the thread count left out of the
+     * run's files when {@code timed} is false: every time in {@code checkpoint.json}, {@code generations.csv} and
+     * {@code summary.json} is then 0, and {@code summary.json}'s {@code threads} is 0 (not recorded), so that the
+     * files depend on the configuration alone and two runs of it are equal byte for byte (a sweep's cells are run
+     * so, and keep their times elsewhere).
+     */
+    public EvolutionResult run(int threads, EvolutionListener listener, RunControl control, boolean timed)
+            throws InterruptedException {
         synchronized (this) {
             if (closed) {
                 throw new IllegalStateException("the run in " + dir + " is closed");
@@ -265,7 +277,8 @@ public final class EvolutionRun implements AutoCloseable {
         EvolutionProblem problem = new EvolutionProblem(layout, fed(config, d.data().train()),
                 fed(config, d.data().validation()), config.training(),
                 new Fitness(config.evolution().regularizationWeight()));
-        GeneticAlgorithm ga = new GeneticAlgorithm(problem, config.evolution());
+        GeneticAlgorithm ga = timed ? new GeneticAlgorithm(problem, config.evolution())
+                : new GeneticAlgorithm(problem, config.evolution(), () -> 0L);
         ExecutorService pool = Executors.newFixedThreadPool(threads, daemonThreads());
         EvolutionListener saver = new Checkpointing(dir, digest, d.digest(), listener);
         EvolutionState end;
@@ -281,7 +294,8 @@ public final class EvolutionRun implements AutoCloseable {
             throw new CancellationException("the run in " + dir + " was stopped before its first generation completed");
         }
         boolean completed = end.generation() + 1 >= config.evolution().generations();
-        EvolutionResult result = result(config, d.data(), end, threads, mutationRate(), layout.length(), completed);
+        EvolutionResult result = result(config, d.data(), end, timed ? threads : 0, mutationRate(), layout.length(),
+                completed);
         if (completed) {
             new NetFile(result.network(), config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
                     config.constraint(),

@@ -14,7 +14,8 @@ import java.nio.file.StandardOpenOption;
  * The write lock of a run directory: an exclusive {@link FileChannel#tryLock() file lock} on {@code run.lock}
  * inside it, held while a run writes there, so that two evolutions (two processes, or two runs in one JVM) never
  * write into one directory. The operating system releases the lock when the process ends, however it ends, so a
- * killed run leaves no stale lock; the file itself stays (it holds the last owner's process id) and is harmless.
+ * killed run leaves no stale lock; the file itself stays (empty after an orderly close; a killed owner's process id
+ * otherwise) and is harmless.
  * Readers ({@link RunView}) take no lock.
  */
 final class RunLock implements AutoCloseable {
@@ -80,8 +81,17 @@ final class RunLock implements AutoCloseable {
         }
     }
 
+    /**
+     * Empties the file (its process id is stale from now on, and a finished run's directory then does not depend
+     * on which process wrote it), then releases the lock.
+     */
     @Override
     public void close() {
+        try {
+            channel.truncate(0);
+        } catch (IOException ignored) {
+            // a stale process id in the file is harmless
+        }
         try {
             lock.release();
         } catch (IOException ignored) {
