@@ -16,6 +16,7 @@ import org.evojoint.config.ConstraintConfig;
 import org.evojoint.io.InvalidValueException;
 import org.evojoint.quaternion.Vec3;
 import org.evojoint.random.Rng;
+import org.evojoint.testing.Samples;
 
 /** Reading sweep files and expanding them into cells: order, seeds, configurations, and every refusal. */
 class SweepCellsTest {
@@ -123,5 +124,19 @@ class SweepCellsTest {
                 .hasMessageContaining("--shard-count");
         assertThatThrownBy(() -> Shard.fromSlurm(Map.of("SLURM_ARRAY_TASK_ID", "5", "SLURM_ARRAY_TASK_MIN", "1"), 4))
                 .hasMessage("SLURM array task 5 (first task 1) is not one of 4 shards");
+    }
+
+    @Test
+    void theSampleSweepsExpand() {
+        Sweep radius = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/radius.json")));
+        assertThat(radius.cells()).hasSize(17 * 5);
+        assertThat(((ConstraintConfig.Cone) radius.cells().get(84).config().constraint()).radiusDeg()).isEqualTo(170);
+        assertThat(radius.cells().get(84).config().dataset().train()).isEqualTo(1000); // the regular sample's
+        Sweep alignment = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/alignment.json")));
+        assertThat(alignment.cells()).hasSize(15);
+        SweepCell x = alignment.cells().get(10);
+        assertThat(x.config().limbAxis()).isEqualTo(Vec3.X);
+        assertThat(((ConstraintConfig.Cone) x.config().constraint()).center()).isEqualTo(Vec3.X);
+        assertThat(Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/tiny.json"))).cells()).hasSize(4);
     }
 }
