@@ -99,6 +99,8 @@ class SweepRunTest {
             }
         };
         Path d = dir.resolve("stopped");
+        Files.createDirectories(d);
+        Files.writeString(d.resolve(".cells.csv.k3j9.tmp"), "left by a kill -9 while the index was written");
         SweepRun.Outcome o = SweepRun.run(s, d, Shard.ALL, 2, false, stopInCell2, control);
         assertThat(o).isEqualTo(new SweepRun.Outcome(4, 0, 2, true));
         assertThat(Files.readString(d.resolve(SweepIndex.CSV))).contains("cells/0002,partial")

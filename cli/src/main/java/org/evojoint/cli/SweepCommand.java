@@ -23,7 +23,7 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code evojoint sweep SWEEP.json --out DIR}: every cell of a sweep (or of one shard), resumable. */
 @Command(name = "sweep", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Run a study: a base configuration with keys varied over lists of values, each combination"
-                + " repeated, one run directory per cell under DIR/cells (docs/sweeps.md). Running the same command"
+                + " repeated, one run directory per cell under DIR/cells. Running the same command"
                 + " again resumes: complete cells are skipped, started ones continue from their checkpoints.")
 final class SweepCommand implements Callable<Integer> {
 

@@ -89,7 +89,10 @@ public final class SweepRun {
                         + " finish (or stop it) before running that shard there");
             }
             if (fresh || force) {
-                AtomicFiles.writeString(dir.resolve(SWEEP_FILE), sweep.json());
+                try (FileLocks.Held l = FileLocks.lock(dir.resolve(INDEX_LOCK))) {
+                    removeTemporaryFiles(dir);
+                    AtomicFiles.writeString(dir.resolve(SWEEP_FILE), sweep.json());
+                }
             }
             return runCells(sweep, dir, shard, threads, force, listener, control);
         }
@@ -168,7 +171,7 @@ public final class SweepRun {
         }
         if (!force && Files.isDirectory(dir)) {
             try (Stream<Path> s = Files.list(dir)) {
-                if (s.anyMatch(p -> !p.getFileName().toString().equals(LOCAL))) {
+                if (s.anyMatch(p -> !p.getFileName().toString().equals(LOCAL) && !isOwnTemporary(p))) {
                     throw new OccupiedException(dir + " is not empty and holds no sweep; pass --force to run the"
                             + " sweep there, or give another --out");
                 }
@@ -182,13 +185,36 @@ public final class SweepRun {
     /** Rewrites the index under the index lock, so that the last writer has seen every shard's last cell. */
     static void writeIndex(Sweep sweep, Path dir) {
         try (FileLocks.Held l = FileLocks.lock(dir.resolve(INDEX_LOCK))) {
+            removeTemporaryFiles(dir);
             SweepIndex.write(sweep, dir);
+        }
+    }
+
+    /**
+     * Removes what a process killed while writing {@code sweep.json} or the index left ({@code .NAME.RANDOM.tmp});
+     * safe under the index lock, which every writer of those files holds.
+     */
+    private static void removeTemporaryFiles(Path dir) {
+        try (Stream<Path> s = Files.list(dir)) {
+            for (Path p : (Iterable<Path>) s::iterator) {
+                if (isOwnTemporary(p)) {
+                    Files.delete(p);
+                }
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot clean " + dir + ": " + e.getMessage(), e);
         }
     }
 
     private static void writeTiming(Path dir, SweepCell c, int threads, double seconds) {
         AtomicFiles.writeString(dir.resolve(TIMINGS).resolve(c.id() + ".json"), String.format(Locale.ROOT,
                 "{\"id\": \"%s\", \"threads\": %d, \"seconds\": %s}%n", c.id(), threads, seconds));
+    }
+
+    private static boolean isOwnTemporary(Path p) {
+        String f = p.getFileName().toString();
+        return Stream.of(SWEEP_FILE, SweepIndex.CSV, SweepIndex.JSON).anyMatch(n -> AtomicFiles.isTemporaryFor(f, n))
+                && Files.isRegularFile(p);
     }
 
     static String read(Path file) {
