@@ -46,6 +46,8 @@ class SweepRunTest {
         assertThat(summary.get("datasetSeed").asLong()).isEqualTo(c.datasetSeed());
         assertThat(summary.get("generations").asInt()).isEqualTo(3);
         assertThat(summary.get("wallSeconds").asDouble()).isZero(); // the time is in local/timings
+        assertThat(summary.get("threads").asInt()).isZero(); // not recorded: the files ignore the thread count
+        assertThat(dir.resolve("cells/0002").resolve(EvolutionRun.LOCK)).isEmptyFile(); // no process id left
         assertThat(Json.readTree(dir.resolve(SweepRun.TIMINGS).resolve("0002.json")).get("threads").asInt())
                 .isEqualTo(2);
         JsonNode index = Json.readTree(dir.resolve(SweepIndex.JSON));
