@@ -73,6 +73,8 @@ class SweepRunTest {
         Map<String, String> all = TinySweeps.content(dir.resolve("all"));
         assertThat(all).containsKey("cells/0003/summary.json");
         assertThat(TinySweeps.content(dir.resolve("merged"))).isEqualTo(all);
+        assertThat(Files.readString(dir.resolve("merged").resolve(SweepRun.TIMINGS).resolve("0001.json")))
+                .isEqualTo(Files.readString(shards.get(1).resolve(SweepRun.TIMINGS).resolve("0001.json")));
         // shards sharing one directory give the same directory too
         for (int i = 3; i >= 1; i--) {
             run(s, dir.resolve("shared"), new Shard(i, 3), 1);

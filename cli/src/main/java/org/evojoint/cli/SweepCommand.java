@@ -10,6 +10,8 @@ import org.evojoint.experiment.RunDirectory;
 import org.evojoint.sweep.Shard;
 import org.evojoint.sweep.Sweep;
 import org.evojoint.sweep.SweepException;
+import org.evojoint.sweep.SweepIndex;
+import org.evojoint.sweep.SweepListener;
 import org.evojoint.sweep.SweepReader;
 import org.evojoint.sweep.SweepRun;
 
@@ -71,7 +73,7 @@ final class SweepCommand implements Callable<Integer> {
         SweepRun.Outcome o;
         try {
             o = SweepRun.run(sweep, out, s, threads, force,
-                    progress == null ? org.evojoint.sweep.SweepListener.NONE : progress, new RunControl());
+                    progress == null ? SweepListener.NONE : progress, new RunControl());
         } catch (SweepRun.OccupiedException | SweepRun.InUseException | RunDirectory.LockedException
                  | RunDirectory.NotEmptyException e) {
             throw new CliException(ExitCodes.OUTPUT_EXISTS, e.getMessage());
@@ -91,7 +93,7 @@ final class SweepCommand implements Callable<Integer> {
         spec.commandLine().getOut().printf(Locale.ROOT, "sweep %s%s: %d cells, %d complete before, %d completed now;"
                         + " index in %s%n", sweep.spec().name().isEmpty() ? sweepFile : sweep.spec().name(),
                 s.count() > 1 ? " shard " + s : "", o.cells(), o.skipped(), o.completed(),
-                out.resolve(org.evojoint.sweep.SweepIndex.CSV));
+                out.resolve(SweepIndex.CSV));
         return ExitCodes.OK;
     }
 
