@@ -83,6 +83,25 @@ class SweepRunTest {
     }
 
     @Test
+    void shardsRunningAtOnceInOneDirectoryGiveTheUnshardedSweep(@TempDir Path dir) throws Exception {
+        Sweep s = TinySweeps.tiny();
+        run(s, dir.resolve("all"), Shard.ALL, 1);
+        Path shared = dir.resolve("shared");
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(2);
+        try {
+            List<java.util.concurrent.Future<SweepRun.Outcome>> runs = List.of(
+                    pool.submit(() -> run(s, shared, new Shard(1, 2), 1)),
+                    pool.submit(() -> run(s, shared, new Shard(2, 2), 1)));
+            for (java.util.concurrent.Future<SweepRun.Outcome> f : runs) {
+                assertThat(f.get().completed()).isEqualTo(2);
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+        assertThat(TinySweeps.content(shared)).isEqualTo(TinySweeps.content(dir.resolve("all")));
+    }
+
+    @Test
     void aStoppedSweepResumesToTheUninterruptedBytes(@TempDir Path dir) throws Exception {
         Sweep s = TinySweeps.tiny();
         run(s, dir.resolve("all"), Shard.ALL, 1);
