@@ -7,6 +7,7 @@ import java.util.concurrent.Callable;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.Pca;
+import org.evojoint.dataset.PcaConvention;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.Json;
@@ -32,6 +33,11 @@ final class PcaCommand implements Callable<Integer> {
             description = "Which patterns: train, validation, test or all (default: ${DEFAULT-VALUE}).")
     String split;
 
+    @Option(names = "--convention", paramLabel = "C", defaultValue = "centred",
+            description = "The matrix decomposed: centred (sample covariance) or uncentred (second moment about"
+                    + " the origin) (default: ${DEFAULT-VALUE}).")
+    String convention;
+
     @Option(names = "--json", description = "Print the result as JSON.")
     boolean json;
 
@@ -42,18 +48,23 @@ final class PcaCommand implements Callable<Integer> {
             throw new CliException(ExitCodes.USAGE, "--split must be " + String.join(", ", Split.labels())
                     + " or all, got '" + split + "'");
         }
+        PcaConvention matrix = PcaConvention.fromLabel(convention);
+        if (matrix == null) {
+            throw new CliException(ExitCodes.USAGE, "--convention must be " + String.join(" or ",
+                    PcaConvention.labels()) + ", got '" + convention + "'");
+        }
         Dataset data = DatasetCsv.read(file);
         PatternSet set = only == null ? data.all() : data.split(only);
         if (set.size() < 2) {
             throw new CliException(ExitCodes.BAD_INPUT, file + ": the " + split + " patterns number " + set.size()
                     + "; PCA needs at least 2");
         }
-        Pca pca = Pca.of(set);
+        Pca pca = Pca.of(set, matrix);
         PrintWriter w = spec.commandLine().getOut();
         if (json) {
             w.print(Json.write(PcaReport.json(pca)));
         } else {
-            PcaReport.print(w, "PCA of the " + (only == null ? "" : split + " ") + "inputs of " + file, pca);
+            PcaReport.print(w, (matrix == PcaConvention.UNCENTRED ? "Uncentred PCA" : "PCA") + " of the " + (only == null ? "" : split + " ") + "inputs of " + file, pca);
         }
         return ExitCodes.OK;
     }

@@ -43,6 +43,7 @@ final class PcaReport {
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode o = f.objectNode();
         o.put("patterns", pca.patterns());
+        o.put("convention", pca.convention().label());
         ArrayNode mean = o.putArray("mean");
         for (double m : pca.mean()) {
             mean.add(m);

@@ -149,6 +149,7 @@ public final class ConfigReader {
         DatasetSpec d = DatasetSpec.DEFAULT;
         SamplerSpec.Kind kind = s.choice("sampler", d.sampler().kind(), SamplerSpec.Kind.class);
         double[] twist = twistRange(s);
+        OptionalDouble swingSpan = s.optionalNumber("swingSpan");
         SamplerSpec sampler;
         switch (kind) {
             case SWING_TWIST:
@@ -158,6 +159,9 @@ public final class ConfigReader {
             case UNIFORM:
                 sampler = new SamplerSpec.Uniform();
                 break;
+            case PAPER:
+                sampler = new SamplerSpec.Paper(swingSpan.orElse(SamplerSpec.Paper.DEFAULT_SPAN));
+                break;
             default:
                 sampler = new SamplerSpec.Swing();
                 break;
@@ -165,6 +169,9 @@ public final class ConfigReader {
         if (twist != null && kind != SamplerSpec.Kind.SWING_TWIST) {
             throw s.fail("twistRangeDeg", "applies only to the sampler \""
                     + SamplerSpec.Kind.SWING_TWIST.label() + "\"");
+        }
+        if (swingSpan.isPresent() && kind != SamplerSpec.Kind.PAPER) {
+            throw s.fail("swingSpan", "applies only to the sampler \"" + SamplerSpec.Kind.PAPER.label() + "\"");
         }
         int train = s.int32("train", d.train());
         int validation = s.int32("validation", d.validation());

@@ -110,6 +110,9 @@ public final class ConfigWriter {
             SamplerSpec.SwingTwist st = (SamplerSpec.SwingTwist) d.sampler();
             o.putArray("twistRangeDeg").add(st.minDeg()).add(st.maxDeg());
         }
+        if (d.sampler() instanceof SamplerSpec.Paper) {
+            o.put("swingSpan", ((SamplerSpec.Paper) d.sampler()).span());
+        }
         o.put("train", d.train());
         o.put("validation", d.validation());
         o.put("test", d.test());

@@ -69,7 +69,7 @@ public final class DatasetGenerator {
                 checkFeasible(spec, split, draws, budget, drawnValid, wantValid - haveValid, drawnInvalid,
                         wantInvalid - haveInvalid, excluded);
             }
-            spec.sampler().sample(rng, joint.limb().restDirection(), q);
+            spec.sampler().sample(rng, joint, q);
             boolean valid = corrector.correction(q, 0, k, 0);
             if (!valid && !corrector.lastUnique()) {
                 excluded++;

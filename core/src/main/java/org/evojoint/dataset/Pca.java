@@ -9,12 +9,14 @@ import org.ejml.interfaces.decomposition.EigenDecomposition_F64;
  * Principal component analysis of the input quaternions of a pattern set, the analysis of the paper's
  * section 3.1 and Table II.
  *
- * <p>The covariance is the 4x4 sample covariance (divisor {@code n - 1}) of the inputs taken as 4-vectors
- * {@code (w, x, y, z)}. Eigen-pairs come from EJML's symmetric eigen-decomposition, sorted by decreasing
+ * <p>The matrix decomposed is, by default ({@link PcaConvention#CENTRED}), the 4x4 sample covariance (divisor
+ * {@code n - 1}) of the inputs taken as 4-vectors {@code (w, x, y, z)}; with {@link PcaConvention#UNCENTRED} it is
+ * the second-moment matrix {@code (1/n) sum q q^T} about the origin. Eigen-pairs come from EJML's symmetric eigen-decomposition, sorted by decreasing
  * eigenvalue; eigenvalues within 1e-12 of the trace of zero (rounding noise) are reported as 0.
  * Each eigenvector's sign is fixed so that its largest-magnitude component is positive.
  *
  * @param patterns             number of inputs analysed
+ * @param convention           which matrix was decomposed
  * @param mean                 the mean input {@code (w, x, y, z)}
  * @param eigenvalues          descending
  * @param eigenvectors         {@code eigenvectors[i]} is the unit principal component {@code i}
@@ -25,16 +27,27 @@ import org.ejml.interfaces.decomposition.EigenDecomposition_F64;
  *                             a unit quaternion, and the identity: {@code 2 acos |e1.w|}
  *                             ({@link #angleToIdentityDeg(int) angleToIdentityDeg(0)})
  */
-public record Pca(int patterns, double[] mean, double[] eigenvalues, double[][] eigenvectors,
+public record Pca(int patterns, PcaConvention convention, double[] mean, double[] eigenvalues, double[][] eigenvectors,
                   double[] contributions, double contributionVariance, double firstComponentAngleDeg) {
 
-    /** The PCA of the inputs of {@code set}, which needs at least 2 patterns. */
+    /** The centred PCA of the inputs of {@code set}, which needs at least 2 patterns. */
     public static Pca of(PatternSet set) {
-        return of(set.inputs(), set.size());
+        return of(set, PcaConvention.CENTRED);
     }
 
-    /** The PCA of the 4-vectors {@code data[c][i]} for {@code i < n}. */
+    /** The PCA of the inputs of {@code set} under {@code convention}; at least 2 patterns. */
+    public static Pca of(PatternSet set, PcaConvention convention) {
+        return of(set.inputs(), set.size(), convention);
+    }
+
+    /** The centred PCA of the 4-vectors {@code data[c][i]} for {@code i < n}. */
     public static Pca of(double[][] data, int n) {
+        return of(data, n, PcaConvention.CENTRED);
+    }
+
+    /** The PCA of the 4-vectors {@code data[c][i]} for {@code i < n} under {@code convention}. */
+    public static Pca of(double[][] data, int n, PcaConvention convention) {
+        java.util.Objects.requireNonNull(convention, "convention");
         if (n < 2) {
             throw new IllegalArgumentException("PCA needs at least 2 patterns, got " + n);
         }
@@ -46,15 +59,18 @@ public record Pca(int patterns, double[] mean, double[] eigenvalues, double[][] 
             }
             mean[c] = s / n;
         }
+        boolean centred = convention == PcaConvention.CENTRED;
+        double[] about = centred ? mean : new double[4];
+        double divisor = centred ? n - 1 : n;
         DMatrixRMaj cov = new DMatrixRMaj(4, 4);
         for (int a = 0; a < 4; a++) {
             for (int b = a; b < 4; b++) {
                 double s = 0;
                 for (int i = 0; i < n; i++) {
-                    s += (data[a][i] - mean[a]) * (data[b][i] - mean[b]);
+                    s += (data[a][i] - about[a]) * (data[b][i] - about[b]);
                 }
-                cov.set(a, b, s / (n - 1));
-                cov.set(b, a, s / (n - 1));
+                cov.set(a, b, s / divisor);
+                cov.set(b, a, s / divisor);
             }
         }
         double trace = cov.get(0, 0) + cov.get(1, 1) + cov.get(2, 2) + cov.get(3, 3);
@@ -99,7 +115,7 @@ public record Pca(int patterns, double[] mean, double[] eigenvalues, double[][] 
         for (int r = 0; r < 4; r++) {
             var += (pct[r] - mp) * (pct[r] - mp) / 3;
         }
-        return new Pca(n, mean, values, vectors, pct, var, angleToIdentity(vectors[0]));
+        return new Pca(n, convention, mean, values, vectors, pct, var, angleToIdentity(vectors[0]));
     }
 
     /**

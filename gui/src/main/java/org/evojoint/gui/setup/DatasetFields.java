@@ -77,6 +77,7 @@ public final class DatasetFields {
         switch (samplerKind.get() == null ? SamplerSpec.Kind.SWING : samplerKind.get()) {
             case SWING_TWIST: return new SamplerSpec.SwingTwist(twistMinDeg.get(), twistMaxDeg.get());
             case UNIFORM: return new SamplerSpec.Uniform();
+            case PAPER: return new SamplerSpec.Paper(SamplerSpec.Paper.DEFAULT_SPAN); // no span field in the view yet
             default: return new SamplerSpec.Swing();
         }
     }
