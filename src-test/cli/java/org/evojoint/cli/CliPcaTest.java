@@ -8,6 +8,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.Pca;
+import org.evojoint.dataset.PcaConvention;
 import org.evojoint.io.Json;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -92,6 +93,33 @@ class CliPcaTest {
         assertThat(r.exitCode()).isEqualTo(ExitCodes.USAGE).isEqualTo(2);
         assertThat(r.errLines()).hasSize(1);
         assertThat(r.err()).startsWith("evojoint").contains("--split", "bogus");
+        assertThat(r.out()).isEmpty();
+    }
+
+    @Test
+    void uncentredConventionIsTheSecondMomentPca() throws Exception {
+        CliRun text = CliRun.of("pca", csv, "--convention", "uncentred", "--split", "train");
+        CliRun json = CliRun.of("pca", csv, "--convention", "uncentred", "--json");
+        Pca expected = Pca.of(DatasetCsv.read(csv).all(), PcaConvention.UNCENTRED);
+
+        assertThat(text.exitCode()).as(text.err()).isEqualTo(ExitCodes.OK);
+        assertThat(text.out()).startsWith("Uncentred PCA of the train inputs of " + csv + " (1000 patterns)");
+        JsonNode j = Json.parse(json.out());
+        assertThat(j.get("convention").asText()).isEqualTo("uncentred");
+        assertThat(j.get("contributionPopulationVariance").asDouble())
+                .isEqualTo(expected.contributionPopulationVariance());
+        assertThat(j.get("components").get(0).get("eigenvalue").asDouble()).isEqualTo(expected.eigenvalues()[0]);
+        assertThat(Json.parse(CliRun.of("pca", csv, "--json").out()).get("convention").asText())
+                .isEqualTo("centred");
+    }
+
+    @Test
+    void unknownConventionIsAUsageError() {
+        CliRun r = CliRun.of("pca", csv, "--convention", "centered");
+
+        assertThat(r.exitCode()).isEqualTo(ExitCodes.USAGE);
+        assertThat(r.errLines()).hasSize(1);
+        assertThat(r.err()).contains("--convention", "centred or uncentred", "'centered'");
         assertThat(r.out()).isEmpty();
     }
 }

@@ -64,6 +64,17 @@ class ConfigDefaultsTest {
     }
 
     @Test
+    void paperSamplerSwingsUpToTwiceTheRadiusUnlessTold() {
+        RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
+                + " \"dataset\": {\"sampler\": \"paper\"}}");
+        RunConfig wide = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
+                + " \"dataset\": {\"sampler\": \"paper\", \"swingSpan\": 3.5}}");
+
+        assertThat(c.dataset().sampler()).isEqualTo(new SamplerSpec.Paper(2));
+        assertThat(wide.dataset().sampler()).isEqualTo(new SamplerSpec.Paper(3.5));
+    }
+
+    @Test
     void explicitValuesOverrideDefaults() {
         RunConfig c = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
                 + " \"dataset\": {\"sampler\": \"swing-twist\", \"twistRangeDeg\": [-45, 90.5], \"train\": 7,"

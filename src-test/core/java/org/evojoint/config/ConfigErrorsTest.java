@@ -69,6 +69,12 @@ class ConfigErrorsTest {
                 Arguments.of(withDataset("\"sampler\": \"swing-twist\", \"twistRangeDeg\": [0, 10, 20]"),
                         "dataset.twistRangeDeg", "array of two numbers"),
                 Arguments.of(withDataset("\"twistRangeDeg\": [-10, 10]"), "dataset.twistRangeDeg", "swing-twist"),
+                Arguments.of(withDataset("\"sampler\": \"paper\", \"swingSpan\": 0"), "dataset.swingSpan", "(0, 8]"),
+                Arguments.of(withDataset("\"sampler\": \"paper\", \"swingSpan\": 8.5"), "dataset.swingSpan", "got 8.5"),
+                Arguments.of(withDataset("\"sampler\": \"paper\", \"swingSpan\": \"twice\""), "dataset.swingSpan",
+                        "must be a number"),
+                Arguments.of(withDataset("\"swingSpan\": 2"), "dataset.swingSpan", "paper"),
+                Arguments.of(withDataset("\"sampler\": \"swing-twist\", \"swingSpan\": 2"), "dataset.swingSpan", "paper"),
                 Arguments.of(withDataset("\"sampler\": \"uniform\", \"twistRangeDeg\": [-10, 10]"),
                         "dataset.twistRangeDeg", "swing-twist"),
                 // counts that are not integers

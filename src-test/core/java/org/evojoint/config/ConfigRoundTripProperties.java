@@ -220,6 +220,7 @@ class ConfigRoundTripProperties {
         Arbitrary<SamplerSpec> samplers = Arbitraries.oneOf(
                 Arbitraries.just(new SamplerSpec.Swing()),
                 Arbitraries.just(new SamplerSpec.Uniform()),
+                Arbitraries.doubles().between(0.01, SamplerSpec.Paper.MAX_SPAN).map(SamplerSpec.Paper::new),
                 fullDoubles(-180, 180).list().ofSize(2)
                         .map(l -> new SamplerSpec.SwingTwist(Math.min(l.get(0), l.get(1)), Math.max(l.get(0), l.get(1)))));
         Arbitrary<OptionalDouble> shares = Arbitraries.oneOf(Arbitraries.just(OptionalDouble.empty()),
