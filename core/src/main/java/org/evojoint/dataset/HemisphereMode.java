@@ -8,11 +8,15 @@ import org.evojoint.io.Labeled;
  * Which of the two quaternions {@code q}, {@code -q} of a sampled rotation the dataset presents as input.
  */
 public enum HemisphereMode implements Labeled {
-    /** As the sampler produced it (the swing sampler already gives {@code w >= 0}). */
+    /** As the sampler produced it (the swing sampler already gives {@code w >= 0}; the paper sampler may not). */
     AS_SAMPLED("as-sampled"),
-    /** Always {@code w >= 0}: the paper's "non-ambiguous" (non-AMB) datasets. */
+    /** Always {@code w >= 0}; with the paper sampler, the paper's "non-ambiguous" (non-AMB) datasets. */
     CANONICAL("canonical"),
-    /** Each input's sign flipped with probability 1/2: the paper's "ambiguous" (AMB) datasets. */
+    /**
+     * Each input's sign flipped with probability 1/2: evojoint's own experiment. The paper's "ambiguous" (AMB)
+     * datasets are the paper sampler's inputs {@link #AS_SAMPLED}, whose other-side quaternions come from swings
+     * past a half turn.
+     */
     BOTH("both");
 
     private final String label;
