@@ -9,14 +9,14 @@ import org.evojoint.testing.Samples;
 import org.junit.jupiter.api.Test;
 
 /**
- * samples/paper-datasets-cone-120.json: the paper sampler at a 120-degree radius, the figures that
+ * samples/datasets/paper-cone-120.json: the paper sampler at a 120-degree radius, the figures that
  * docs/paper-datasets.md quotes for it.
  */
 class PaperDatasetSampleTest {
 
     @Test
     void sampleHasAQuarterOnTheOtherSideAndTheRadiusDependentPca() {
-        RunConfig c = ConfigReader.read(Samples.file("paper-datasets-cone-120.json"));
+        RunConfig c = ConfigReader.read(Samples.file("datasets/paper-cone-120.json"));
         assertThat(c.dataset().sampler()).isEqualTo(new SamplerSpec.Paper(2));
         PatternSet train = DatasetGenerator.generate(c.joint(), c.dataset()).train();
 

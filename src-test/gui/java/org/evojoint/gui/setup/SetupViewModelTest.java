@@ -154,6 +154,18 @@ class SetupViewModelTest {
     }
 
     @Test
+    void thePaperSamplersSpanIsKeptThoughTheFormDoesNotShowIt() throws Exception {
+        Path p = tmp.resolve("paper-span.json");
+        Files.writeString(p, "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 120},"
+                + " \"dataset\": {\"sampler\": \"paper\", \"swingSpan\": 3.5}}");
+        SetupViewModel m = new SetupViewModel();
+        assertThat(m.load(p)).isTrue();
+        m.generationsProperty().set(3);
+
+        assertThat(m.config().orElseThrow().dataset().sampler()).isEqualTo(new SamplerSpec.Paper(3.5));
+    }
+
+    @Test
     void aBadFileLeavesTheModelUnchangedWithAOneLineError() throws Exception {
         SetupViewModel m = new SetupViewModel();
         m.generationsProperty().set(7);

@@ -29,6 +29,8 @@ public final class DatasetFields {
     private final ObjectProperty<SamplerSpec.Kind> samplerKind = new SimpleObjectProperty<>(this, "samplerKind");
     private final DoubleProperty twistMinDeg = new SimpleDoubleProperty(this, "twistMinDeg");
     private final DoubleProperty twistMaxDeg = new SimpleDoubleProperty(this, "twistMaxDeg");
+    /** {@code dataset.swingSpan} of the {@code paper} sampler, kept from the file (the view has no field for it). */
+    private final DoubleProperty swingSpan = new SimpleDoubleProperty(this, "swingSpan");
     private final IntegerProperty train = new SimpleIntegerProperty(this, "train");
     private final IntegerProperty validation = new SimpleIntegerProperty(this, "validation");
     private final IntegerProperty test = new SimpleIntegerProperty(this, "test");
@@ -44,8 +46,8 @@ public final class DatasetFields {
 
     /** Every property, for a listener on all of them. */
     List<Observable> observables() {
-        return List.of(samplerKind, twistMinDeg, twistMaxDeg, train, validation, test, hemisphere, target, inputMode,
-                invalidShare, seed);
+        return List.of(samplerKind, twistMinDeg, twistMaxDeg, swingSpan, train, validation, test, hemisphere, target,
+                inputMode, invalidShare, seed);
     }
 
     void show(DatasetSpec d) {
@@ -54,6 +56,7 @@ public final class DatasetFields {
                 : new SamplerSpec.SwingTwist(-180, 180);
         twistMinDeg.set(twist.minDeg());
         twistMaxDeg.set(twist.maxDeg());
+        swingSpan.set(d.sampler() instanceof SamplerSpec.Paper p ? p.span() : SamplerSpec.Paper.DEFAULT_SPAN);
         train.set(d.train());
         validation.set(d.validation());
         test.set(d.test());
@@ -77,7 +80,7 @@ public final class DatasetFields {
         switch (samplerKind.get() == null ? SamplerSpec.Kind.SWING : samplerKind.get()) {
             case SWING_TWIST: return new SamplerSpec.SwingTwist(twistMinDeg.get(), twistMaxDeg.get());
             case UNIFORM: return new SamplerSpec.Uniform();
-            case PAPER: return new SamplerSpec.Paper(SamplerSpec.Paper.DEFAULT_SPAN); // no span field in the view yet
+            case PAPER: return new SamplerSpec.Paper(swingSpan.get());
             default: return new SamplerSpec.Swing();
         }
     }
