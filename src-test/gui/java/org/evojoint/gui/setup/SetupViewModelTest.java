@@ -154,7 +154,7 @@ class SetupViewModelTest {
     }
 
     @Test
-    void thePaperSamplersSpanIsKeptThoughTheFormDoesNotShowIt() throws Exception {
+    void thePaperSamplersSpanIsKeptFromTheFile() throws Exception {
         Path p = tmp.resolve("paper-span.json");
         Files.writeString(p, "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 120},"
                 + " \"dataset\": {\"sampler\": \"paper\", \"swingSpan\": 3.5}}");

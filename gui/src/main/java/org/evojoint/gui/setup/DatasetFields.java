@@ -29,7 +29,7 @@ public final class DatasetFields {
     private final ObjectProperty<SamplerSpec.Kind> samplerKind = new SimpleObjectProperty<>(this, "samplerKind");
     private final DoubleProperty twistMinDeg = new SimpleDoubleProperty(this, "twistMinDeg");
     private final DoubleProperty twistMaxDeg = new SimpleDoubleProperty(this, "twistMaxDeg");
-    /** {@code dataset.swingSpan} of the {@code paper} sampler, kept from the file (the view has no field for it). */
+    /** {@code dataset.swingSpan}, kept while another sampler is chosen. */
     private final DoubleProperty swingSpan = new SimpleDoubleProperty(this, "swingSpan");
     private final IntegerProperty train = new SimpleIntegerProperty(this, "train");
     private final IntegerProperty validation = new SimpleIntegerProperty(this, "validation");
@@ -87,6 +87,8 @@ public final class DatasetFields {
 
     /** The sampler; its twist range is {@link #twistMinDegProperty()} and {@link #twistMaxDegProperty()}. */
     public ObjectProperty<SamplerSpec.Kind> samplerKindProperty() { return samplerKind; }
+    /** {@code dataset.swingSpan}; used by {@code paper} only. */
+    public DoubleProperty swingSpanProperty() { return swingSpan; }
     /** {@code dataset.twistRangeDeg}'s minimum; used by {@code swing-twist} only. */
     public DoubleProperty twistMinDegProperty() { return twistMinDeg; }
     /** {@code dataset.twistRangeDeg}'s maximum; used by {@code swing-twist} only. */

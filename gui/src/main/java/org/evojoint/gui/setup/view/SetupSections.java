@@ -58,6 +58,8 @@ final class SetupSections {
         HBox.setHgrow(max, Priority.ALWAYS);
         twist.disableProperty().bind(m.dataset().samplerKindProperty().isNotEqualTo(SamplerSpec.Kind.SWING_TWIST));
         f.custom("dataset.twistRangeDeg", "Twist range (deg)", twist, min, max);
+        f.number("dataset.swingSpan", "Swing span (x extent)", m.dataset().swingSpanProperty()).disableProperty()
+                .bind(m.dataset().samplerKindProperty().isNotEqualTo(SamplerSpec.Kind.PAPER));
         f.integer("dataset.train", "Training patterns", m.trainProperty());
         f.integer("dataset.validation", "Validation patterns", m.validationProperty());
         f.integer("dataset.test", "Test patterns", m.testProperty());
