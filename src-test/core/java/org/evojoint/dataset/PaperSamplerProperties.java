@@ -135,9 +135,12 @@ class PaperSamplerProperties {
                 .containsExactly(Pca.of(nonAmb, PcaConvention.UNCENTRED).eigenvalues(), within(1e-12));
     }
 
-    /** Up to 90 degrees half of the swing angles are within the radius: the simulation balances itself. */
+    /**
+     * Up to 120 degrees half of the swing angles are within the radius and none passes {@code 360 - r}: the
+     * simulation balances itself.
+     */
     @Property(tries = 20)
-    void halfValidUpToNinetyDegrees(@ForAll @DoubleRange(min = 5, max = 90) double radiusDeg,
+    void halfValidUpTo120Degrees(@ForAll @DoubleRange(min = 5, max = 120) double radiusDeg,
                                     @ForAll @LongRange(min = 1) long seed) {
         PatternSet set = paper(Fixtures.cone(Vec3.Y, radiusDeg), 1000, HemisphereMode.AS_SAMPLED, seed).train();
         int valid = 0;

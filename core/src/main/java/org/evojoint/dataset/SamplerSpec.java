@@ -137,7 +137,7 @@ public sealed interface SamplerSpec {
      * perpendicular to it, uniform in azimuth, by an angle {@code theta} uniform in {@code [0, span * extent]}
      * (capped at 360 degrees), where {@code extent} is the constraint's angular size ({@link #extentRad}), and
      * {@code q = (cos theta/2, sin theta/2 n)}. Angles are uniform, not areas, so with the default span of 2 half
-     * the draws are valid for radii up to 90 degrees: the joint simulation balances itself. Swings past 180
+     * the draws are valid for radii up to 120 degrees: the joint simulation balances itself. Swings past 180
      * degrees have {@code w < 0}, the other side of the hypersphere, which span 2 reaches only above a 90-degree
      * radius. Every {@code q} has zero component along {@code a}, so the fourth principal component is zero.
      *
