@@ -13,9 +13,12 @@ public record SphereProjection(double yawDeg, double pitchDeg) {
 
     /** A direction's place on the screen. */
     public record Point(double x, double y, double depth) {
-        /** Whether the point is on the hemisphere facing the viewer (the rim counts as front). */
+        /**
+         * Whether the point is on the hemisphere facing the viewer (the rim counts as front, within rounding: a rim
+         * point turned by the view's rotation comes back at a depth of about -1e-17).
+         */
         public boolean front() {
-            return depth >= 0;
+            return depth >= -1e-12;
         }
     }
 
