@@ -69,6 +69,9 @@ class CliEvalTest {
             assertThat(m.get("patterns").asInt()).isEqualTo(f.data().split(s).size());
             assertThat(m.get("sse").asDouble()).isEqualTo(e.sse());
             assertThat(m.get("meanAngularDeg").asDouble()).isEqualTo(e.meanAngularDeg());
+            assertThat(m.get("meanPythagoreanRaw").asDouble()).isEqualTo(e.meanPythagoreanRaw());
+            assertThat(m.get("meanDistance4d").asDouble()).isEqualTo(e.meanDistance4d()).isPositive();
+            assertThat(m.get("maxDistance4dRaw").asDouble()).isEqualTo(e.maxDistance4dRaw());
             assertThat(m.get("confusion").get("truePositive").asLong()).isEqualTo(e.confusion().truePositive());
         }
     }
@@ -92,8 +95,14 @@ class CliEvalTest {
                     e.confusion().truePositive(), e.confusion().falsePositive(), e.confusion().trueNegative(),
                     e.confusion().falseNegative(), 100 * e.confusion().accuracy());
 
-            assertThat(lines).contains(errors, confusion);
+            String bothWays = String.format(Locale.ROOT,
+                    "  %-10s %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g", s.label(),
+                    e.meanPythagorean(), e.maxPythagorean(), e.meanPythagoreanRaw(), e.maxPythagoreanRaw(),
+                    e.meanDistance4d(), e.maxDistance4d(), e.meanDistance4dRaw(), e.maxDistance4dRaw());
+
+            assertThat(lines).contains(errors, confusion, bothWays);
         }
+        assertThat(r.out()).contains("mean pyth raw", "mean 4d", "max 4d raw");
     }
 
     @Test

@@ -40,6 +40,12 @@ class CliEvolveTest {
                 summary.get("bestGeneration").asInt(), summary.get("fitness").asDouble(), net.get("hidden").asInt(),
                 net.get("links").asInt(), net.get("epochs").asInt()))
                 .containsPattern("(?m)^  test\\s+30\\s").contains("3 generations of 6", "(2 threads)");
+        JsonNode test = summary.get("metrics").get("test");
+        assertThat(text.out()).contains("mean pyth raw", "mean 4d raw").contains(String.format(java.util.Locale.ROOT,
+                "%13.6g %13.6g", test.get("meanDistance4d").asDouble(), test.get("maxDistance4d").asDouble()));
+        assertThat(test.get("meanDistance4d").asDouble()).isPositive()
+                .isLessThanOrEqualTo(test.get("maxDistance4d").asDouble());
+        assertThat(test.has("meanPythagoreanRaw")).isTrue();
         assertThat(json.exitCode()).isZero();
         assertThat(json.out()).isEqualTo(Files.readString(tmp.resolve("run2").resolve(EvolutionRun.SUMMARY)));
         assertThat(dir.resolve(EvolutionRun.DATASET)).exists();

@@ -29,6 +29,7 @@ final class EvalReport {
         reports.forEach((s, r) -> w.printf(Locale.ROOT, "  %-10s %9d %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g%n",
                 s.label(), r.patterns(), r.sse(), r.mse(), r.meanPythagorean(), r.maxPythagorean(),
                 r.meanAngularDeg(), r.maxAngularDeg()));
+        both(w, reports);
         w.printf(Locale.ROOT, "  validity (invalid = positive; the network corrects when it turns by more than %s deg)%n",
                 plain(threshold));
         w.printf(Locale.ROOT, "  %-10s %9s %9s %9s %9s %9s%n", "split", "TP", "FP", "TN", "FN", "accuracy");
@@ -37,6 +38,19 @@ final class EvalReport {
             w.printf(Locale.ROOT, "  %-10s %9d %9d %9d %9d %8.2f%%%n", s.label(), c.truePositive(),
                     c.falsePositive(), c.trueNegative(), c.falseNegative(), 100 * c.accuracy());
         });
+    }
+
+    /**
+     * The endpoint (Pythagorean) error and the 4-D quaternion distance, each for the unit output and the output
+     * as it is (docs/datasets.md#metrics): the two measures the paper uses, in one table to compare.
+     */
+    static void both(PrintWriter w, Map<Split, ErrorReport> reports) {
+        w.printf(Locale.ROOT, "  %-10s %13s %13s %13s %13s %13s %13s %13s %13s%n", "split", "mean pyth", "max pyth",
+                "mean pyth raw", "max pyth raw", "mean 4d", "max 4d", "mean 4d raw", "max 4d raw");
+        reports.forEach((s, r) -> w.printf(Locale.ROOT,
+                "  %-10s %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g%n", s.label(),
+                r.meanPythagorean(), r.maxPythagorean(), r.meanPythagoreanRaw(), r.maxPythagoreanRaw(),
+                r.meanDistance4d(), r.maxDistance4d(), r.meanDistance4dRaw(), r.maxDistance4dRaw()));
     }
 
     /** 1 rather than 1.0, 0.25 as it is. */

@@ -24,5 +24,6 @@ final class RunReport {
                     m.meanAngularDeg(), m.maxAngularDeg(), c.truePositive(), c.falsePositive(), c.trueNegative(),
                     c.falseNegative());
         });
+        EvalReport.both(w, metrics);
     }
 }

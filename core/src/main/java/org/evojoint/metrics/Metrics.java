@@ -21,8 +21,16 @@ import org.evojoint.quaternion.Vec3;
  *       applied; a zero (or non-finite) output counts as the identity. With target {@code correction} the
  *       network-corrected orientation is {@code o q}, with {@code corrected} it is {@code o}; the ideal one is
  *       {@code k q}, respectively the target.</li>
- *   <li>Pythagorean error (the paper's l2 norm): the distance between the limb endpoints under the ideal and
- *       the network-corrected orientation, for a limb of length 1.</li>
+ *   <li>Pythagorean error (the paper's l2 norm as its section 3.1 defines it): the distance between the limb
+ *       endpoints under the ideal and the network-corrected orientation, for a limb of length 1. Its raw
+ *       variant applies the output as it is, unnormalised: the sandwich product {@code p v p*} of the
+ *       network-corrected quaternion {@code p} (of length {@code |o|}) turns the limb and scales it by
+ *       {@code |p|^2}, so an output of the wrong length shows as an error.</li>
+ *   <li>4-D distance (the "four-dimensional Pythagorean error between the ideal quaternion correction and the
+ *       corresponding neural network output" of the paper's Fig. 5): {@code min(|o - t|, |o + t|)}, the
+ *       Euclidean distance in R^4 between the output {@code o} and the target {@code t} it was trained on
+ *       (the one SSE compares with), taken to the nearer of {@code t} and {@code -t}, which are the same
+ *       rotation. Raw: {@code o} as it is; normalised: {@code o} made unit as above.</li>
  *   <li>Angular error: the geodesic angle between those two orientations, in degrees.</li>
  *   <li>Validity: the network classifies a pattern invalid when its correction turns by more than the
  *       threshold: the rotation angle of {@code o} (target {@code correction}), or the angle between {@code o}
@@ -96,17 +104,27 @@ public final class Metrics {
         PatternSet fed = mode.trainingSet(data, target, limbAxis);
         double[][] in = data.inputs(), tg = data.targets(), s = fed.inputs();
         double threshold = Math.toRadians(thresholdDeg);
+        double[][] ft = fed.targets();
         double sumPy = 0, maxPy = 0, sumAng = 0, maxAng = 0;
+        double sumPyRaw = 0, maxPyRaw = 0, sumD4 = 0, maxD4 = 0, sumD4Raw = 0, maxD4Raw = 0;
         long tp = 0, fp = 0, tn = 0, fn = 0;
-        double[] net = new double[4], ideal = new double[4], o = new double[4];
-        double[] eNet = new double[3], eIdeal = new double[3];
+        double[] net = new double[4], ideal = new double[4], o = new double[4], raw = new double[4];
+        double[] rawNet = new double[4];
+        double[] eNet = new double[3], eIdeal = new double[3], eRaw = new double[3];
         for (int i = 0; i < n; i++) {
             for (int c = 0; c < 4; c++) {
                 o[c] = outputs[c][i];
+                raw[c] = o[c];
             }
             unitOrIdentity(o);
+            if (!Double.isFinite(raw[0] + raw[1] + raw[2] + raw[3])) {
+                System.arraycopy(o, 0, raw, 0, 4); // no length to show: counts as the identity, as below
+            }
+            double d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
+            double d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
             double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
             double sw = s[0][i], sx = s[1][i], sy = s[2][i], sz = s[3][i];
+            networkCorrected(raw, qw, qx, qy, qz, sw, sx, sy, sz, target, rawNet);
             networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, target, net);
             if (target == TargetKind.CORRECTION) {
                 QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], qw, qx, qy, qz, ideal, 0);
@@ -121,6 +139,15 @@ public final class Metrics {
                     eIdeal, 0);
             double dx = eNet[0] - eIdeal[0], dy = eNet[1] - eIdeal[1], dz = eNet[2] - eIdeal[2];
             double py = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            sandwich(rawNet, limbAxis, eRaw);
+            double rx = eRaw[0] - eIdeal[0], ry = eRaw[1] - eIdeal[1], rz = eRaw[2] - eIdeal[2];
+            double pyRaw = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            sumPyRaw += pyRaw;
+            maxPyRaw = Math.max(maxPyRaw, pyRaw);
+            sumD4 += d4;
+            maxD4 = Math.max(maxD4, d4);
+            sumD4Raw += d4Raw;
+            maxD4Raw = Math.max(maxD4Raw, d4Raw);
             double ang = Math.toDegrees(QuaternionArrays.geodesicAngle(net[0], net[1], net[2], net[3],
                     ideal[0], ideal[1], ideal[2], ideal[3]));
             sumPy += py;
@@ -141,8 +168,36 @@ public final class Metrics {
             }
         }
         double sse = sse(outputs, fed.targets(), n);
-        return new ErrorReport(n, sse, n == 0 ? Double.NaN : sse / (4.0 * n), n == 0 ? Double.NaN : sumPy / n,
-                maxPy, n == 0 ? Double.NaN : sumAng / n, maxAng, thresholdDeg, new Confusion(tp, fp, tn, fn));
+        return new ErrorReport(n, sse, n == 0 ? Double.NaN : sse / (4.0 * n), mean(sumPy, n), maxPy,
+                mean(sumAng, n), maxAng, mean(sumPyRaw, n), maxPyRaw, mean(sumD4, n), maxD4, mean(sumD4Raw, n),
+                maxD4Raw, thresholdDeg, new Confusion(tp, fp, tn, fn));
+    }
+
+    private static double mean(double sum, int n) {
+        return n == 0 ? Double.NaN : sum / n;
+    }
+
+    /**
+     * {@code min(|o - t|, |o + t|)}: the 4-D distance from {@code o[0..3]} to the nearer of {@code t} and
+     * {@code -t}, the two quaternions of one rotation.
+     */
+    public static double distance4d(double[] o, double tw, double tx, double ty, double tz) {
+        double mw = o[0] - tw, mx = o[1] - tx, my = o[2] - ty, mz = o[3] - tz;
+        double pw = o[0] + tw, px = o[1] + tx, py = o[2] + ty, pz = o[3] + tz;
+        return Math.sqrt(Math.min(mw * mw + mx * mx + my * my + mz * mz, pw * pw + px * px + py * py + pz * pz));
+    }
+
+    /**
+     * Writes {@code p v p*} to {@code out}: for a unit {@code p} the rotation of {@code v}, for any other the
+     * rotation scaled by {@code |p|^2} (what applying an unnormalised output does to the limb).
+     */
+    static void sandwich(double[] p, Vec3 v, double[] out) {
+        double w = p[0], x = p[1], y = p[2], z = p[3];
+        double vx = v.x(), vy = v.y(), vz = v.z();
+        double uu = x * x + y * y + z * z, uv = x * vx + y * vy + z * vz, a = w * w - uu;
+        out[0] = a * vx + 2 * uv * x + 2 * w * (y * vz - z * vy);
+        out[1] = a * vy + 2 * uv * y + 2 * w * (z * vx - x * vz);
+        out[2] = a * vz + 2 * uv * z + 2 * w * (x * vy - y * vx);
     }
 
     /**
