@@ -10,7 +10,9 @@ import org.evojoint.io.Labeled;
  * <p>Why a choice: the paper's Table I stops at an "MSE" of 0.001, yet its Table III reports test MSEs of
  * 3.3e-4 (regular) to 1.2e-3 (irregular), below that stopping error, so the criterion cannot have been applied
  * to the MSE it reports. SNNS (NetGEN's network manager) batch scripts compare the SSE, or SNNS's "MSE", which
- * is the SSE per pattern. evojoint offers all three.
+ * is the SSE per pattern. evojoint offers all three. Measured (docs/evolution.md), the per-pattern reading is the
+ * one that reproduces Table III's regular MSE, so the faithful profile (samples/paper/) uses
+ * {@link #SSE_PER_PATTERN}; {@link #SSE} stays the default so that earlier runs reproduce.
  */
 public enum StopMeasure implements Labeled {
     /** The training SSE, summed over patterns and outputs. */
