@@ -13,6 +13,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 import org.evojoint.config.ConfigException;
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.io.InvalidValueException;
 import org.evojoint.quaternion.Vec3;
 import org.evojoint.random.Rng;
@@ -138,5 +140,13 @@ class SweepCellsTest {
         assertThat(x.config().limbAxis()).isEqualTo(Vec3.X);
         assertThat(((ConstraintConfig.Cone) x.config().constraint()).center()).isEqualTo(Vec3.X);
         assertThat(Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/tiny.json"))).cells()).hasSize(4);
+        Sweep amb = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/amb.json")));
+        assertThat(amb.cells()).hasSize(8 * 2 * 5);
+        SweepCell last = amb.cells().get(79); // radius outermost, hemisphere next, repeats innermost
+        assertThat(((ConstraintConfig.Cone) last.config().constraint()).radiusDeg()).isEqualTo(170);
+        assertThat(last.config().dataset().hemisphere()).isEqualTo(HemisphereMode.CANONICAL);
+        assertThat(amb.cells().get(74).config().dataset().hemisphere()).isEqualTo(HemisphereMode.AS_SAMPLED);
+        assertThat(amb.cells().get(75).config().dataset().hemisphere()).isEqualTo(HemisphereMode.CANONICAL);
+        assertThat(last.config().dataset().sampler()).isInstanceOf(SamplerSpec.Paper.class);
     }
 }
