@@ -45,6 +45,18 @@ public sealed interface ConstraintConfig {
     /** The constraint itself (valid: the values were checked when this was made). */
     Constraint build();
 
+    /**
+     * The same constraint with its centre and vertices as unit vectors: two configurations of one joint that give
+     * their directions at different lengths compare equal after it (normalising is idempotent).
+     */
+    default ConstraintConfig withUnitDirections() {
+        if (this instanceof Cone cone) {
+            return new Cone(cone.center().normalize(), cone.radiusDeg());
+        }
+        Polygon p = (Polygon) this;
+        return new Polygon(p.center().normalize(), p.vertices().stream().map(Vec3::normalize).toList());
+    }
+
     /** {@code {"type": "cone", "center": ..., "radiusDeg": r}}; the radius in (0, 180) degrees. */
     record Cone(Vec3 center, double radiusDeg) implements ConstraintConfig {
         public Cone {

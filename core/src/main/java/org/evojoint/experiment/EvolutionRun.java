@@ -85,9 +85,14 @@ public final class EvolutionRun implements AutoCloseable {
         this.config = config;
         this.dir = dir;
         this.digest = Sha256.of(ConfigWriter.toJsonString(config));
-        this.layout = new GenomeLayout(4, 4, config.evolution(), config.training());
+        this.layout = genomeLayout(config);
         this.lock = lock;
         this.removedTemporaryFiles = List.copyOf(removed);
+    }
+
+    /** The layout of every genome of a run of {@code config}: four inputs and four outputs, a quaternion each. */
+    public static GenomeLayout genomeLayout(RunConfig config) {
+        return new GenomeLayout(4, 4, config.evolution(), config.training());
     }
 
     /**

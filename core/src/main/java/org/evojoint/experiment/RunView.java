@@ -56,7 +56,7 @@ public final class RunView {
         if (root == null) {
             return new RunView(dir, config, null, null, false);
         }
-        GenomeLayout layout = new GenomeLayout(4, 4, config.evolution(), config.training());
+        GenomeLayout layout = EvolutionRun.genomeLayout(config);
         EvolutionState state = CheckpointJson.fromJson(root, layout, dir.resolve(EvolutionRun.CHECKPOINT));
         boolean complete = state.generation() + 1 >= config.evolution().generations()
                 && Files.exists(dir.resolve(EvolutionRun.SUMMARY)) && Files.exists(dir.resolve(EvolutionRun.BEST_NET));
@@ -123,7 +123,7 @@ public final class RunView {
         }
         RunDataset.Loaded d = RunDataset.load(dir, config, datasetDigest, false);
         int threads = ResultJson.threads(Json.readTree(dir.resolve(EvolutionRun.SUMMARY)));
-        GenomeLayout layout = new GenomeLayout(4, 4, config.evolution(), config.training());
+        GenomeLayout layout = EvolutionRun.genomeLayout(config);
         return Optional.of(EvolutionRun.result(config, d.data(), state, threads,
                 GeneticAlgorithm.mutationRate(config.evolution(), layout.length()), layout.length(), true));
     }

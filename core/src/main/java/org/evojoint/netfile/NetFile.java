@@ -102,11 +102,7 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
     /** The same constraint with unit directions; a degenerate one is refused here rather than when it is used. */
     private static ConstraintConfig normalized(ConstraintConfig c) {
         c.build(); // throws InvalidConstraintException (an IllegalArgumentException) for a degenerate constraint
-        if (c instanceof ConstraintConfig.Cone cone) {
-            return new ConstraintConfig.Cone(cone.center().normalize(), cone.radiusDeg());
-        }
-        ConstraintConfig.Polygon p = (ConstraintConfig.Polygon) c;
-        return new ConstraintConfig.Polygon(p.center().normalize(), p.vertices().stream().map(Vec3::normalize).toList());
+        return c.withUnitDirections();
     }
 
     /** A copy of the provenance (the record stays immutable). */

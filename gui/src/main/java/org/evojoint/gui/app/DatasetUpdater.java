@@ -31,11 +31,7 @@ final class DatasetUpdater {
     record JointKey(Vec3 limbAxis, ConstraintConfig constraint) {
 
         static JointKey of(Vec3 limbAxis, ConstraintConfig c) {
-            ConstraintConfig unit = c instanceof ConstraintConfig.Cone cone
-                    ? new ConstraintConfig.Cone(cone.center().normalize(), cone.radiusDeg())
-                    : new ConstraintConfig.Polygon(c.center().normalize(),
-                            ((ConstraintConfig.Polygon) c).vertices().stream().map(Vec3::normalize).toList());
-            return new JointKey(limbAxis.normalize(), unit);
+            return new JointKey(limbAxis.normalize(), c.withUnitDirections());
         }
     }
 

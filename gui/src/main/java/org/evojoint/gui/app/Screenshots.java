@@ -26,7 +26,6 @@ import org.evojoint.config.RunConfig;
 import org.evojoint.evolution.Member;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.experiment.RunView;
-import org.evojoint.genome.GenomeLayout;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.run.RunState;
 import org.evojoint.gui.shown.ShownMember;
@@ -181,7 +180,7 @@ public final class Screenshots {
         RunConfig c = view.config();
         view.lastGeneration().ifPresent(g -> {
             Member best = g.members().stream().max(Comparator.comparingDouble(Member::fitness)).orElseThrow();
-            ws.memberProperty().set(new ShownMember(best, new GenomeLayout(4, 4, c.evolution(), c.training()),
+            ws.memberProperty().set(new ShownMember(best, EvolutionRun.genomeLayout(c),
                     g.number(), 1));
         });
         return true;

@@ -7,6 +7,7 @@ import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.RunConfig;
 import org.evojoint.evolution.Generation;
 import org.evojoint.evolution.Member;
+import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.genome.GenomeLayout;
 import org.evojoint.gui.shown.ShownMember;
 import org.evojoint.gui.shown.ShownNet;
@@ -50,7 +51,7 @@ final class MemberExport {
 
     /** The layout of every genome of a run of {@code config} (4 inputs, 4 outputs), as the run builds it. */
     static GenomeLayout layout(RunConfig config) {
-        return new GenomeLayout(4, 4, config.evolution(), config.training());
+        return EvolutionRun.genomeLayout(config);
     }
 
     private static Member find(Generation g, MemberRow row) {
