@@ -50,10 +50,10 @@ class CliSweepTest {
                 ", \"repeat\": 2"));
         Path cell = CliRun.write(dir, "c.json", sweep("[{\"key\": \"constraint.radiusDeg\", \"values\": [20, -1]}]",
                 ", \"repeats\": 1"));
-        Path empty = CliRun.write(dir, "e.json", sweep("[]", ""));
+        Path empty = CliRun.write(dir, "e.json", sweep("{\"key\": \"limb.axis\"}", ""));
         for (Object[] c : List.of(new Object[] {unknown, unknown + ": repeat: unknown key (allowed here:"},
                 new Object[] {cell, cell + ": cell 0001 (constraint.radiusDeg=-1): constraint.radiusDeg:"},
-                new Object[] {empty, empty + ": vary: must list at least one key to vary"})) {
+                new Object[] {empty, empty + ": vary: must be an array, got an object"})) {
             CliRun r = CliRun.of("sweep", c[0], "--out", dir.resolve("out"));
             assertThat(r.exitCode()).as(r.err()).isEqualTo(ExitCodes.BAD_INPUT);
             assertThat(r.errLines()).hasSize(1);

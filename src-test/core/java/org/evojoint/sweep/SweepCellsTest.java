@@ -12,7 +12,9 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import org.evojoint.config.ConfigException;
+import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.SamplerSpec;
 import org.evojoint.io.InvalidValueException;
@@ -74,9 +76,30 @@ class SweepCellsTest {
     }
 
     @Test
+    void withoutVaryTheBaseIsRepeatedWithItsOwnSeeds() {
+        String noVary = "{\"format\": \"evojoint-sweep\", \"version\": 1, \"repeats\": 3, \"seed\": 7,"
+                + " \"base\": {\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 35}}}";
+        Sweep s = Sweep.of(SweepReader.parse(noVary, null));
+        Sweep empty = Sweep.of(SweepReader.parse(sweep("[]", ", \"repeats\": 3, \"seed\": 7")
+                .replace("\"radiusDeg\": 20", "\"radiusDeg\": 35"), null));
+        assertThat(s.spec().combinations()).isEqualTo(1);
+        assertThat(s.cells()).extracting(SweepCell::repeat).containsExactly(1, 2, 3);
+        assertThat(s.cells()).extracting(SweepCell::combination).containsOnly(0);
+        assertThat(s.cells()).extracting(c -> ((ConstraintConfig.Cone) c.config().constraint()).radiusDeg())
+                .containsOnly(35.0);
+        assertThat(s.cells()).extracting(SweepCell::evolutionSeed).doesNotHaveDuplicates();
+        assertThat(s.cells()).extracting(SweepCell::datasetSeed).doesNotHaveDuplicates();
+        assertThat(s.describe(s.cells().get(0))).isEmpty();
+        // "vary": [] is the same sweep as no vary at all, and sweep.json reads back to it
+        assertThat(empty.cells()).extracting(SweepCell::evolutionSeed)
+                .isEqualTo(s.cells().stream().map(SweepCell::evolutionSeed).toList());
+        assertThat(Sweep.of(SweepReader.parse(s.json(), null)).json()).isEqualTo(s.json());
+    }
+
+    @Test
     void badSweepsAreRefusedNamingTheKey() {
-        assertThatThrownBy(() -> SweepReader.parse(sweep("[]", ""), null)).isInstanceOf(InvalidValueException.class)
-                .hasMessage("vary: must list at least one key to vary");
+        assertThatThrownBy(() -> SweepReader.parse(sweep("{}", ""), null)).isInstanceOf(InvalidValueException.class)
+                .hasMessageStartingWith("vary: must be an array");
         assertThatThrownBy(() -> SweepReader.parse(sweep("[{\"key\": \"a\", \"values\": [1]}]", ", \"extra\": 1"),
                 null)).hasMessageStartingWith("extra: unknown key (allowed here: format, version");
         assertThatThrownBy(() -> SweepReader.parse(sweep("[{\"key\": \"constraint..radiusDeg\", \"values\": [1]}]",
@@ -131,22 +154,31 @@ class SweepCellsTest {
     @Test
     void theSampleSweepsExpand() {
         Sweep radius = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/radius.json")));
-        assertThat(radius.cells()).hasSize(17 * 5);
-        assertThat(((ConstraintConfig.Cone) radius.cells().get(84).config().constraint()).radiusDeg()).isEqualTo(170);
-        assertThat(radius.cells().get(84).config().dataset().train()).isEqualTo(1000); // the regular sample's
+        assertThat(radius.cells()).hasSize(10 * 2 * 5);
+        SweepCell last = radius.cells().get(99); // radius outermost, hemisphere next, repeats innermost
+        assertThat(((ConstraintConfig.Cone) last.config().constraint()).radiusDeg()).isEqualTo(170);
+        assertThat(last.config().dataset().hemisphere()).isEqualTo(HemisphereMode.CANONICAL);
+        assertThat(radius.cells().get(94).config().dataset().hemisphere()).isEqualTo(HemisphereMode.AS_SAMPLED);
+        assertThat(radius.cells().get(95).config().dataset().hemisphere()).isEqualTo(HemisphereMode.CANONICAL);
+        assertThat(last.config().dataset().sampler()).isInstanceOf(SamplerSpec.Paper.class);
+        assertThat(last.config().dataset().train()).isEqualTo(1000);
+        // the faithful profile's stopping rule and input, as in samples/paper/
+        RunConfig paper = ConfigReader.read(Samples.dir().resolve("paper/table3-regular.json"));
+        assertThat(last.config().training()).isEqualTo(paper.training());
+        assertThat(last.config().dataset().inputMode()).isEqualTo(paper.dataset().inputMode());
         Sweep alignment = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/alignment.json")));
         assertThat(alignment.cells()).hasSize(15);
         SweepCell x = alignment.cells().get(10);
         assertThat(x.config().limbAxis()).isEqualTo(Vec3.X);
         assertThat(((ConstraintConfig.Cone) x.config().constraint()).center()).isEqualTo(Vec3.X);
+        assertThat(x.config().training()).isEqualTo(paper.training());
         assertThat(Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/tiny.json"))).cells()).hasSize(4);
-        Sweep amb = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/amb.json")));
-        assertThat(amb.cells()).hasSize(8 * 2 * 5);
-        SweepCell last = amb.cells().get(79); // radius outermost, hemisphere next, repeats innermost
-        assertThat(((ConstraintConfig.Cone) last.config().constraint()).radiusDeg()).isEqualTo(170);
-        assertThat(last.config().dataset().hemisphere()).isEqualTo(HemisphereMode.CANONICAL);
-        assertThat(amb.cells().get(74).config().dataset().hemisphere()).isEqualTo(HemisphereMode.AS_SAMPLED);
-        assertThat(amb.cells().get(75).config().dataset().hemisphere()).isEqualTo(HemisphereMode.CANONICAL);
-        assertThat(last.config().dataset().sampler()).isInstanceOf(SamplerSpec.Paper.class);
+        for (String row : List.of("regular", "irregular")) {
+            Sweep t = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/table3-" + row + ".json")));
+            RunConfig base = ConfigReader.read(Samples.dir().resolve("paper/table3-" + row + ".json"));
+            assertThat(t.cells()).hasSize(5);
+            assertThat(t.cells()).extracting(c -> c.config().constraint()).containsOnly(base.constraint());
+            assertThat(t.cells()).extracting(c -> c.config().training()).containsOnly(base.training());
+        }
     }
 }

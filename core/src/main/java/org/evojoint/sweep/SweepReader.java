@@ -53,10 +53,9 @@ public final class SweepReader {
         String name = top.string("name", "");
         String description = top.string("description", "");
         ObjectNode base = base(top, dir);
-        List<JsonNode> vary = top.requiredArray("vary");
-        if (vary.isEmpty()) {
-            throw top.fail("vary", "must list at least one key to vary");
-        }
+        // no vary (or []) is one combination repeated: an experiment run `repeats` times, as Table III's rows are
+        List<JsonNode> vary = top.array("vary");
+        vary = vary == null ? List.of() : vary;
         List<SweepSpec.Vary> list = new ArrayList<>();
         for (int i = 0; i < vary.size(); i++) {
             list.add(vary(JsonObjectReader.of(vary.get(i), "vary[" + i + "]")));

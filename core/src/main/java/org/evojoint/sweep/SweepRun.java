@@ -172,6 +172,11 @@ public final class SweepRun {
         if (!force && Files.isDirectory(dir)) {
             try (Stream<Path> s = Files.list(dir)) {
                 if (s.anyMatch(p -> !p.getFileName().toString().equals(LOCAL) && !isOwnTemporary(p))) {
+                    // another shard may have started the sweep since the check above: it writes sweep.json
+                    // before any other file, so a sweep.json there now means the files seen are that sweep's
+                    if (Files.exists(file)) {
+                        return checkContent(sweep, dir, force);
+                    }
                     throw new OccupiedException(dir + " is not empty and holds no sweep; pass --force to run the"
                             + " sweep there, or give another --out");
                 }

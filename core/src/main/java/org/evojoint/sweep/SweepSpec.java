@@ -18,7 +18,7 @@ import org.evojoint.io.InvalidValueException;
  * @param name        a label (may be empty)
  * @param description free text (may be empty)
  * @param base        the base run configuration's JSON object, as given (defaults are filled in per cell)
- * @param vary        the varied keys, in order; at least one
+ * @param vary        the varied keys, in order; empty for one combination (the base alone), repeated
  * @param repeats     runs per combination of values, at least 1
  * @param seed        the sweep seed every cell's seeds derive from
  */
@@ -33,9 +33,6 @@ public record SweepSpec(String name, String description, ObjectNode base, List<V
     public SweepSpec {
         if (name == null || description == null || base == null || vary == null) {
             throw new IllegalArgumentException("a sweep needs its name, description, base and vary list");
-        }
-        if (vary.isEmpty()) {
-            throw new InvalidValueException("vary", "must list at least one key to vary");
         }
         if (repeats < 1) {
             throw new InvalidValueException("repeats", "must be at least 1, got " + repeats);
