@@ -50,15 +50,22 @@ public final class Sweep {
         int width = Math.max(4, Integer.toString(total - 1).length());
         List<SweepCell> cells = new ArrayList<>(total);
         for (int c = 0; c < combinations; c++) {
-            List<JsonNode> values = valuesOf(spec, c);
+            int[] picks = picksOf(spec, c);
+            List<JsonNode> values = valuesOf(spec, picks);
+            List<String> labels = labelsOf(spec, picks);
+            String described = describe(spec, values, labels);
             for (int r = 1; r <= spec.repeats(); r++) {
                 int index = cells.size();
                 String id = String.format(java.util.Locale.ROOT, "%0" + width + "d", index);
                 long dataSeed = Rng.stream(spec.seed(), DATASET_STREAM, r).nextLong() >>> 1;
                 long evoSeed = Rng.stream(spec.seed(), EVOLUTION_STREAM, c, r).nextLong() >>> 1;
                 ObjectNode tree = spec.base();
-                for (int k = 0; k < values.size(); k++) {
-                    put(tree, spec.vary().get(k), k, values.get(k), id, describe(spec, values));
+                int k = 0;
+                for (int e = 0; e < spec.vary().size(); e++) {
+                    SweepSpec.Vary vary = spec.vary().get(e);
+                    for (int m = 0; m < vary.keys().size(); m++, k++) {
+                        put(tree, vary, e, m, values.get(k), id, described);
+                    }
                 }
                 if (!spec.varies("dataset.seed")) {
                     section(tree, "dataset").put("seed", dataSeed);
@@ -70,9 +77,9 @@ public final class Sweep {
                 try {
                     config = ConfigReader.fromJson(tree);
                 } catch (InvalidValueException e) {
-                    throw new InvalidValueException(where(id, spec, values), e.getMessage());
+                    throw new InvalidValueException("cell " + id + " (" + described + ")", e.getMessage());
                 }
-                cells.add(new SweepCell(index, id, c, r, values, config.dataset().seed(),
+                cells.add(new SweepCell(index, id, c, r, values, labels, config.dataset().seed(),
                         config.evolution().seed(), config));
             }
         }
@@ -87,9 +94,12 @@ public final class Sweep {
         return cells;
     }
 
-    /** {@code constraint.radiusDeg=20, limb.axis="X"}: a cell's values as its messages and displays show them. */
+    /**
+     * {@code constraint.radiusDeg=20, limb.axis="X"}, or {@code joint=p01-concave-9v-Y} for labelled values: a cell's
+     * values as its messages and displays show them.
+     */
     public String describe(SweepCell cell) {
-        return describe(spec, cell.values());
+        return describe(spec, cell.values(), cell.labels());
     }
 
     /** The text of {@code sweep.json}: the resolved sweep (base inlined), as {@link SweepReader} reads it back. */
@@ -97,29 +107,51 @@ public final class Sweep {
         return Json.write(spec.toJson());
     }
 
-    /** The values of combination {@code c}: the last key changes fastest. */
-    private static List<JsonNode> valuesOf(SweepSpec spec, int c) {
-        List<JsonNode> out = new ArrayList<>();
+    /** Which value of each entry combination {@code c} takes: the last entry changes fastest. */
+    private static int[] picksOf(SweepSpec spec, int c) {
+        int[] picks = new int[spec.vary().size()];
         int rest = c;
-        for (int k = spec.vary().size() - 1; k >= 0; k--) {
-            List<JsonNode> vs = spec.vary().get(k).values();
-            out.add(0, vs.get(rest % vs.size()));
-            rest /= vs.size();
+        for (int e = picks.length - 1; e >= 0; e--) {
+            int n = spec.vary().get(e).size();
+            picks[e] = rest % n;
+            rest /= n;
+        }
+        return picks;
+    }
+
+    /** One value per varied key, entry by entry. */
+    private static List<JsonNode> valuesOf(SweepSpec spec, int[] picks) {
+        List<JsonNode> out = new ArrayList<>();
+        for (int e = 0; e < picks.length; e++) {
+            out.addAll(spec.vary().get(e).values().get(picks[e]));
         }
         return out;
     }
 
-    private static void put(ObjectNode tree, SweepSpec.Vary vary, int k, JsonNode value, String id, String values) {
-        List<String> path = vary.path();
+    /** One label per labelled entry. */
+    private static List<String> labelsOf(SweepSpec spec, int[] picks) {
+        List<String> out = new ArrayList<>();
+        for (int e = 0; e < picks.length; e++) {
+            SweepSpec.Vary v = spec.vary().get(e);
+            if (v.labelled()) {
+                out.add(v.labels().get(picks[e]));
+            }
+        }
+        return out;
+    }
+
+    private static void put(ObjectNode tree, SweepSpec.Vary vary, int e, int m, JsonNode value, String id,
+                            String values) {
+        List<String> path = vary.path(m);
         ObjectNode o = tree;
         for (int i = 0; i < path.size() - 1; i++) {
             JsonNode next = o.get(path.get(i));
             if (next == null || next.isNull()) {
                 next = o.putObject(path.get(i));
             } else if (!next.isObject()) {
-                throw new InvalidValueException("vary[" + k + "].key", "\"" + vary.key() + "\" goes through "
-                        + String.join(".", path.subList(0, i + 1)) + ", which is not an object in the base"
-                        + " configuration (cell " + id + ", " + values + ")");
+                throw new InvalidValueException("vary[" + e + "]." + vary.keyName(m), "\"" + vary.keys().get(m)
+                        + "\" goes through " + String.join(".", path.subList(0, i + 1)) + ", which is not an object"
+                        + " in the base configuration (cell " + id + ", " + values + ")");
             }
             o = (ObjectNode) next;
         }
@@ -132,15 +164,22 @@ public final class Sweep {
         return s instanceof ObjectNode o ? o : s == null || s.isNull() ? tree.putObject(name) : tree.objectNode();
     }
 
-    private static String where(String id, SweepSpec spec, List<JsonNode> values) {
-        return "cell " + id + " (" + describe(spec, values) + ")";
-    }
-
-    /** {@code constraint.radiusDeg=20, limb.axis="X"}: values as compact JSON. */
-    static String describe(SweepSpec spec, List<JsonNode> values) {
+    /**
+     * {@code constraint.radiusDeg=20, limb.axis="X"}: values as compact JSON, entry by entry; a labelled entry's
+     * values as {@code name=label} ({@code joint=p01-concave-9v-Y}) instead.
+     */
+    static String describe(SweepSpec spec, List<JsonNode> values, List<String> labels) {
         StringBuilder sb = new StringBuilder();
-        for (int k = 0; k < values.size(); k++) {
-            sb.append(k == 0 ? "" : ", ").append(spec.vary().get(k).key()).append('=').append(compact(values.get(k)));
+        int k = 0, l = 0;
+        for (SweepSpec.Vary v : spec.vary()) {
+            if (v.labelled()) {
+                sb.append(sb.length() == 0 ? "" : ", ").append(v.name()).append('=').append(labels.get(l++));
+                k += v.keys().size();
+                continue;
+            }
+            for (String key : v.keys()) {
+                sb.append(sb.length() == 0 ? "" : ", ").append(key).append('=').append(compact(values.get(k++)));
+            }
         }
         return sb.toString();
     }

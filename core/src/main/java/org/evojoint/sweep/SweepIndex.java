@@ -2,6 +2,7 @@ package org.evojoint.sweep;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -75,14 +76,21 @@ public final class SweepIndex {
     static void write(Sweep sweep, Path dir) {
         StringBuilder csv = new StringBuilder("id,index,combination,repeat");
         for (SweepSpec.Vary v : sweep.spec().vary()) {
-            csv.append(',').append(v.key());
+            if (v.labelled()) {
+                csv.append(',').append(v.name());
+            }
+            v.keys().forEach(k -> csv.append(',').append(csvField(k)));
         }
         csv.append(",datasetSeed,evolutionSeed,dir,status\n");
         JsonNodeFactory f = JsonNodeFactory.instance;
         ObjectNode root = f.objectNode();
         root.put("sweep", sweep.spec().name());
         ArrayNode keys = root.putArray("keys");
-        sweep.spec().vary().forEach(v -> keys.add(v.key()));
+        sweep.spec().keys().forEach(keys::add);
+        if (sweep.spec().labelled()) {
+            ArrayNode names = root.putArray("labels");
+            sweep.spec().vary().stream().filter(SweepSpec.Vary::labelled).forEach(v -> names.add(v.name()));
+        }
         root.put("repeats", sweep.spec().repeats());
         ArrayNode cells = root.putArray("cells");
         for (SweepCell c : sweep.cells()) {
@@ -95,10 +103,26 @@ public final class SweepIndex {
             o.put("combination", c.combination());
             o.put("repeat", c.repeat());
             ObjectNode values = o.putObject("values");
-            for (int k = 0; k < c.values().size(); k++) {
-                JsonNode v = c.values().get(k);
-                csv.append(',').append(csvField(Sweep.compact(v)));
-                values.set(sweep.spec().vary().get(k).key(), v);
+            List<String> keyList = sweep.spec().keys();
+            List<JsonNode> vs = c.values();
+            int k = 0, l = 0;
+            for (SweepSpec.Vary v : sweep.spec().vary()) {
+                if (v.labelled()) {
+                    csv.append(',').append(csvField(c.labels().get(l++)));
+                }
+                for (int m = 0; m < v.keys().size(); m++, k++) {
+                    csv.append(',').append(csvField(Sweep.compact(vs.get(k))));
+                    values.set(keyList.get(k), vs.get(k));
+                }
+            }
+            if (sweep.spec().labelled()) {
+                ObjectNode labels = o.putObject("labels");
+                l = 0;
+                for (SweepSpec.Vary v : sweep.spec().vary()) {
+                    if (v.labelled()) {
+                        labels.put(v.name(), c.labels().get(l++));
+                    }
+                }
             }
             csv.append(',').append(c.datasetSeed()).append(',').append(c.evolutionSeed()).append(',')
                     .append(c.dir()).append(',').append(st.label()).append('\n');

@@ -8,6 +8,11 @@ import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
+import org.evojoint.family.Family;
+import org.evojoint.family.FamilyGenerator;
+import org.evojoint.family.FamilyJoint;
+import org.evojoint.family.FamilyReader;
+import org.evojoint.family.FamilySpec;
 import org.evojoint.io.InputFileException;
 import org.evojoint.io.InvalidValueException;
 import org.evojoint.io.Json;
@@ -91,12 +96,106 @@ public final class SweepReader {
         return (ObjectNode) b;
     }
 
+    /** The keys a family's joints set: the limb and its constraint, each a whole configuration section. */
+    static final List<String> FAMILY_KEYS = List.of("limb", "constraint");
+
     private static SweepSpec.Vary vary(JsonObjectReader v) {
-        String key = v.requiredString("key");
+        if (v.has("family")) {
+            v.allowOnly(List.of("keys", "name", "family", "labels", "values"));
+            return familyEntry(v);
+        }
+        v.allowOnly(List.of("key", "keys", "name", "labels", "values"));
+        return listedEntry(v, keys(v));
+    }
+
+    /** {@code {"key", "values"}} or {@code {"keys", "values": [[...], ...]}}, with optional name and labels. */
+    private static SweepSpec.Vary listedEntry(JsonObjectReader v, List<String> keys) {
         List<JsonNode> values = v.requiredArray("values");
-        v.finish();
+        List<List<JsonNode>> tuples = new ArrayList<>(values.size());
+        for (int i = 0; i < values.size(); i++) {
+            JsonNode x = values.get(i);
+            if (keys.size() == 1) {
+                tuples.add(List.of(x));
+            } else if (!x.isArray()) {
+                throw v.fail("values[" + i + "]", "must be a list of " + keys.size() + " values, one for each of"
+                        + " keys, got " + JsonObjectReader.describe(x));
+            } else {
+                tuples.add(JsonObjectReader.array(x, v.path("values[" + i + "]")));
+            }
+        }
+        List<String> labels = labels(v);
+        String name = v.string("name", labels.isEmpty() ? "" : "label");
+        return entry(v, keys, tuples, name, labels, null);
+    }
+
+    /**
+     * {@code {"family": {...}}} (keys {@code ["limb", "constraint"]}, which {@code keys} may spell out): the family's
+     * joints as tuples, labelled by their names. With {@code values} (as {@code sweep.json} records them) the
+     * values are read as given and the family is their origin, not generated again.
+     */
+    private static SweepSpec.Vary familyEntry(JsonObjectReader v) {
+        if (v.has("keys") && !keys(v).equals(FAMILY_KEYS)) {
+            throw v.fail("keys", "a family sets limb and constraint together: must be [\"limb\", \"constraint\"]");
+        }
+        FamilySpec spec = FamilyReader.fromJson(v.requiredObject("family"));
+        String name = v.string("name", "joint");
+        if (v.has("values")) {
+            SweepSpec.Vary recorded = listedEntry(v, FAMILY_KEYS);
+            return entry(v, FAMILY_KEYS, recorded.values(), name, recorded.labels(), spec.toJson());
+        }
+        if (v.has("labels")) {
+            throw v.fail("labels", "are the joints' names when the family is generated; give values with them");
+        }
+        Family family;
         try {
-            return new SweepSpec.Vary(key, values);
+            family = FamilyGenerator.generate(spec);
+        } catch (InvalidValueException e) {
+            throw v.fail("family", e.getMessage());
+        }
+        List<List<JsonNode>> tuples = new ArrayList<>();
+        List<String> labels = new ArrayList<>();
+        for (FamilyJoint j : family.joints()) {
+            tuples.add(List.of(j.limbJson(), j.constraintJson()));
+            labels.add(j.name());
+        }
+        return entry(v, FAMILY_KEYS, tuples, name, labels, spec.toJson());
+    }
+
+    /** {@code key} (one) or {@code keys} (at least two), not both. */
+    private static List<String> keys(JsonObjectReader v) {
+        if (v.has("key") && v.has("keys")) {
+            throw v.fail("keys", "give key (one key) or keys (several set together), not both");
+        }
+        if (!v.has("keys")) {
+            return java.util.Collections.singletonList(v.requiredString("key"));
+        }
+        List<JsonNode> ks = v.requiredArray("keys");
+        if (ks.size() < 2) {
+            throw v.fail("keys", "must list at least two keys set together (give key for one), got " + ks.size());
+        }
+        List<String> out = new ArrayList<>();
+        for (int i = 0; i < ks.size(); i++) {
+            out.add(JsonObjectReader.string(ks.get(i), v.path("keys[" + i + "]")));
+        }
+        return out;
+    }
+
+    private static List<String> labels(JsonObjectReader v) {
+        List<JsonNode> ls = v.array("labels");
+        if (ls == null) {
+            return List.of();
+        }
+        List<String> out = new ArrayList<>();
+        for (int i = 0; i < ls.size(); i++) {
+            out.add(JsonObjectReader.string(ls.get(i), v.path("labels[" + i + "]")));
+        }
+        return out;
+    }
+
+    private static SweepSpec.Vary entry(JsonObjectReader v, List<String> keys, List<List<JsonNode>> values,
+                                        String name, List<String> labels, ObjectNode family) {
+        try {
+            return new SweepSpec.Vary(keys, values, name, labels, family);
         } catch (InvalidValueException e) {
             throw v.fail(e.key(), e.problem());
         }
