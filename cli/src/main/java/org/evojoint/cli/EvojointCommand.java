@@ -9,8 +9,8 @@ import picocli.CommandLine.Command;
         versionProvider = VersionProvider.class,
         description = "Joint constraints learned by evolved-topology neural networks (GMLPs) in quaternion space.",
         subcommands = {DatasetCommand.class, PcaCommand.class, EvolveCommand.class, ResumeCommand.class,
-            SweepCommand.class, MergeCommand.class, TrainCommand.class, EvalCommand.class, CorrectCommand.class,
-            BenchCommand.class,
+            SweepCommand.class, MergeCommand.class, FamilyCommand.class, TrainCommand.class, EvalCommand.class,
+            CorrectCommand.class, BenchCommand.class,
             CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {
