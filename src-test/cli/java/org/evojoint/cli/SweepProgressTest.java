@@ -52,4 +52,22 @@ class SweepProgressTest {
                 .contains("\rcells 1/4 | cell 0000 gen 1/3 | ").endsWith("\n");
         assertThat(w.toString().chars().filter(c -> c == '\n')).hasSize(1); // redrawn with \r, ended once
     }
+
+    @Test
+    void labelledValuesAreShownByTheirLabelsOnBothDisplays() {
+        Sweep labelled = Sweep.of(SweepReader.parse("{\"format\": \"evojoint-sweep\", \"version\": 1, \"base\":"
+                + " {\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20}}, \"repeats\": 1, \"vary\": [{\"key\":"
+                + " \"constraint.radiusDeg\", \"name\": \"joint\", \"labels\": [\"narrow\", \"wide\"], \"values\":"
+                + " [10, 60]}]}", null));
+        StringWriter term = new StringWriter(), log = new StringWriter();
+        SweepProgress t = new SweepProgress(new PrintWriter(term), true, labelled);
+        SweepProgress l = new SweepProgress(new PrintWriter(log), false, labelled);
+        for (SweepProgress p : List.of(t, l)) {
+            p.started(2, 0, 6, 0);
+            p.cellStarted(labelled.cells().get(1), 0);
+            p.finish();
+        }
+        assertThat(term.toString()).startsWith("\rcells 0/2 | cell 0001 joint=wide gen 0/50 | ");
+        assertThat(log.toString()).startsWith("cell 0001 (1/2): joint=wide, repeat 1");
+    }
 }

@@ -11,8 +11,9 @@ import org.evojoint.sweep.SweepListener;
 
 /**
  * The sweep's one progress display on stderr: on a terminal one line redrawn in place
- * ({@code cells 3/12 | cell 0003 gen 4/10 | 1:02 elapsed, ETA 3:10}); otherwise one line per cell and per
- * generation. The ETA extrapolates this session's generations per second over the generations left.
+ * ({@code cells 3/12 | cell 0003 gen 4/10 | 1:02 elapsed, ETA 3:10}, with the cell's labels after its id when the
+ * sweep labels its values: {@code cell 0003 joint=p04-convex-5v-Z-off gen 4/10}); otherwise one line per cell and
+ * per generation. The ETA extrapolates this session's generations per second over the generations left.
  */
 final class SweepProgress implements SweepListener {
 
@@ -22,7 +23,7 @@ final class SweepProgress implements SweepListener {
     private final long startNanos = System.nanoTime();
     private int total, done;
     private long generations, doneGenerations, sessionGenerations;
-    private volatile String cell = "-";
+    private volatile String cell = "-", cellLabels = "";
     private volatile int generation, cellGenerations = 1;
 
     SweepProgress(PrintWriter err, boolean terminal, Sweep sweep) {
@@ -46,6 +47,8 @@ final class SweepProgress implements SweepListener {
     @Override
     public synchronized void cellStarted(SweepCell c, int fromGeneration) {
         cell = c.id();
+        String labels = sweep.labels(c);
+        cellLabels = labels.isEmpty() ? "" : " " + labels;
         generation = fromGeneration;
         cellGenerations = c.config().evolution().generations();
         doneGenerations += fromGeneration;
@@ -89,8 +92,8 @@ final class SweepProgress implements SweepListener {
     }
 
     private void draw() {
-        err.printf(Locale.ROOT, "\rcells %d/%d | cell %s gen %d/%d | %s elapsed, ETA %s   ", done, total, cell,
-                Math.min(generation, cellGenerations), cellGenerations, Progress.clock(elapsed()),
+        err.printf(Locale.ROOT, "\rcells %d/%d | cell %s%s gen %d/%d | %s elapsed, ETA %s   ", done, total, cell,
+                cellLabels, Math.min(generation, cellGenerations), cellGenerations, Progress.clock(elapsed()),
                 Progress.clock(eta()));
         err.flush();
     }

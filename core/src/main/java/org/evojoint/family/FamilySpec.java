@@ -8,6 +8,7 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.io.InvalidValueException;
+import org.evojoint.io.Labeled;
 
 /**
  * What a family of joints is drawn from: how many polygons and cones, their ranges, the limb alignments and how
@@ -47,7 +48,7 @@ public record FamilySpec(long seed, int polygons, int minVertices, int maxVertic
             List.of(Alignment.values()), 0.5, 0.25, 0.75);
 
     /** A limb alignment: a coordinate axis, or a random direction away from all of them. */
-    public enum Alignment implements org.evojoint.io.Labeled {
+    public enum Alignment implements Labeled {
         X("X"), Y("Y"), Z("Z"), OBLIQUE("oblique");
 
         private final String label;

@@ -102,6 +102,21 @@ public final class Sweep {
         return describe(spec, cell.values(), cell.labels());
     }
 
+    /**
+     * {@code joint=p01-concave-13v-Z-off}: the labels of a cell's labelled values alone (empty when the sweep labels
+     * none), short enough for a line redrawn in place.
+     */
+    public String labels(SweepCell cell) {
+        StringBuilder sb = new StringBuilder();
+        int l = 0;
+        for (SweepSpec.Vary v : spec.vary()) {
+            if (v.labelled()) {
+                sb.append(sb.length() == 0 ? "" : ", ").append(v.name()).append('=').append(cell.labels().get(l++));
+            }
+        }
+        return sb.toString();
+    }
+
     /** The text of {@code sweep.json}: the resolved sweep (base inlined), as {@link SweepReader} reads it back. */
     public String json() {
         return Json.write(spec.toJson());
