@@ -133,5 +133,16 @@ class CliFamilyTest {
         assertThat(out.resolve("cells/0002/best-net.json")).exists();
         CliRun again = CliRun.of("sweep", sweep, "--out", out, "-q");
         assertThat(again.out()).contains("3 cells, 3 complete before, 0 completed now");
+        // sharded and merged, the labelled index is the unsharded one, byte for byte
+        for (int i = 1; i <= 2; i++) {
+            CliRun shard = CliRun.of("sweep", sweep, "--out", dir.resolve("s" + i), "--shard", i + "/2", "-q");
+            assertThat(shard.exitCode()).as(shard.err()).isZero();
+        }
+        CliRun merge = CliRun.of("merge", dir.resolve("s1"), dir.resolve("s2"), "--out", dir.resolve("m"));
+        assertThat(merge.exitCode()).as(merge.err()).isZero();
+        for (String f : List.of("sweep.json", "cells.csv", "cells.json", "cells/0001/summary.json")) {
+            assertThat(Files.readAllBytes(dir.resolve("m").resolve(f))).as(f)
+                    .isEqualTo(Files.readAllBytes(out.resolve(f)));
+        }
     }
 }

@@ -11,14 +11,15 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.evojoint.io.InvalidValueException;
 
 /**
- * A sweep as its file gives it, with the base configuration inlined: the configuration's JSON tree, the keys to
- * vary with their values, the repeats per combination and the sweep seed. Immutable (the JSON trees are copied in
+ * A sweep as its file gives it, with the base configuration inlined and families expanded: the configuration's JSON
+ * tree, the entries of keys to vary (one key, or several set together) with their values, the repeats per
+ * combination and the sweep seed. Immutable (the JSON trees are copied in
  * and out). {@link Sweep#of} expands it into cells.
  *
  * @param name        a label (may be empty)
  * @param description free text (may be empty)
  * @param base        the base run configuration's JSON object, as given (defaults are filled in per cell)
- * @param vary        the varied keys, in order; empty for one combination (the base alone), repeated
+ * @param vary        the entries of varied keys, in order; empty for one combination (the base alone), repeated
  * @param repeats     runs per combination of values, at least 1
  * @param seed        the sweep seed every cell's seeds derive from
  */
