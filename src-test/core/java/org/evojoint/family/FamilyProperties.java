@@ -38,8 +38,9 @@ class FamilyProperties {
         Arbitrary<Double> span = Arbitraries.doubles().between(30, 70);
         Arbitrary<Double> convex = Arbitraries.of(0.0, 0.3, 0.5, 1.0);
         return Combinators.combine(seed, minV, spanV, lo, span, convex).as((s, v, dv, l, w, cs) ->
-                new FamilySpec(s, 6, cs < 1 ? Math.max(5, v) : v, Math.max(5, v) + dv, l, Math.min(l + w, 120), cs, 10, 3, 10, 150,
-                        List.of(FamilySpec.Alignment.values()), 0.5, 0.25, 0.75));
+                // concave polygons of 4 vertices within a narrow range are rare draws: from 5 on they are common
+                new FamilySpec(s, 6, cs < 1 ? Math.max(5, v) : v, Math.max(5, v) + dv, l, Math.min(l + w, 120), cs,
+                        10, 3, 10, 150, List.of(FamilySpec.Alignment.values()), 0.5, 0.25, 0.75));
     }
 
     @Provide
@@ -110,7 +111,8 @@ class FamilyProperties {
                     spec.maxOffCenter() * j.nearestDeg() + 1e-6);
         }
         assertThat(j.restMarginDeg()).isGreaterThanOrEqualTo((1 - spec.maxOffCenter()) * j.nearestDeg() - 1e-6);
-        assertThat(j.name()).contains("-" + j.alignment().label()).endsWith(offset > 0 ? "-off" : j.alignment().label());
+        assertThat(j.name()).contains("-" + j.alignment().label())
+                .endsWith(offset > 0 ? "-off" : j.alignment().label());
         if (j.constraint() instanceof ConstraintConfig.Cone cone) {
             assertThat(cone.radiusDeg()).isBetween(spec.minConeDeg(), spec.maxConeDeg());
             assertThat(j.name()).contains("-cone-" + FamilyGenerator.number(cone.radiusDeg()) + "-");
