@@ -129,6 +129,7 @@ class FamilyProperties {
         for (int i = 0; i < n; i++) {
             Vec3 p = v.get(i), q = v.get((i + 1) % n);
             double len = p.angleTo(q);
+            assertThat(Math.toDegrees(len)).as("edge %d of %s", i, j.name()).isGreaterThan(1); // not degenerate
             Vec3 t = q.minus(p.times(p.dot(q))).normalize();
             for (int s = 0; s <= 400; s++) {
                 double x = len * s / 400;

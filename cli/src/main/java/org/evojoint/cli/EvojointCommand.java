@@ -17,7 +17,7 @@ import picocli.CommandLine.Command;
             "0:success",
             "1:internal error (a bug; run with --debug for the stack trace)",
             "2:bad command line",
-            "3:unusable input (configuration, sweep, dataset or network file)",
+            "3:unusable input (configuration, sweep, family spec, dataset or network file)",
             "4:file-system error",
             "5:output exists (use --force)",
             "6:out of memory (give the JVM more with EVOJOINT_JAVA_OPTS=-Xmx4g)",
