@@ -16,6 +16,7 @@ import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.Pca;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.io.Json;
 
 import picocli.CommandLine.Command;
@@ -70,9 +71,10 @@ final class DatasetCommand implements Callable<Integer> {
     }
 
     private void printSummary(PrintWriter w, RunConfig rc, Dataset data, Pca pca) {
-        w.printf(Locale.ROOT, "dataset of %s: %s, limb %s, sampler %s, hemisphere %s, target %s, seed %d%n",
+        w.printf(Locale.ROOT, "dataset of %s: %s, limb %s, sampler %s, hemisphere %s, target %s%s, seed %d%n",
                 config, rc.joint().constraint(), rc.limbAxis(), rc.dataset().sampler().label(),
-                rc.dataset().hemisphere().label(), rc.dataset().target().label(), seed != null ? seed : rc.dataset().seed());
+                rc.dataset().hemisphere().label(), rc.dataset().target().label(),
+                hemisphereNote(rc.dataset().targetHemisphere()), seed != null ? seed : rc.dataset().seed());
         w.printf(Locale.ROOT, "  %-10s %9s %9s %9s %9s%n", "split", "patterns", "invalid", "share", "excluded");
         for (Split s : Split.values()) {
             row(w, s.label(), data.split(s), data.excluded(s));
@@ -83,6 +85,14 @@ final class DatasetCommand implements Callable<Integer> {
         } else {
             PcaReport.print(w, "PCA of the inputs", pca);
         }
+    }
+
+    /**
+     * {@code " on the canonical hemisphere"} after the target's name when its targets are there; nothing for the
+     * default, so that the summaries of existing configurations and nets read as before.
+     */
+    static String hemisphereNote(TargetHemisphere h) {
+        return h == TargetHemisphere.INPUT ? "" : " on the " + h.label() + " hemisphere";
     }
 
     private static void row(PrintWriter w, String label, PatternSet set, int excluded) {

@@ -11,6 +11,7 @@ import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
@@ -71,6 +72,13 @@ final class EvalCommand implements Callable<Integer> {
             throw new CliException(ExitCodes.BAD_INPUT, data + ": its targets are " + inferred.label()
                     + " quaternions, but the net outputs " + nf.target().label() + " quaternions (io.target)");
         }
+        TargetHemisphere sheet = dataset.all().inferTargetHemisphere(nf.target());
+        if (sheet != null && sheet != nf.targetHemisphere()) {
+            // SSE would compare outputs on one sheet with targets on the other
+            throw new CliException(ExitCodes.BAD_INPUT, data + ": its targets are on the " + sheet.label()
+                    + " hemisphere, but the net's are on the " + nf.targetHemisphere().label()
+                    + " hemisphere (io.targetHemisphere)");
+        }
         Map<Split, double[][]> outputs = new EnumMap<>(Split.class);
         Map<Split, ErrorReport> reports = new EnumMap<>(Split.class);
         TrainingDomain.Counter domain = TrainingDomain.of(nf).counter(nf.limbAxis());
@@ -78,10 +86,12 @@ final class EvalCommand implements Callable<Integer> {
             PatternSet set = dataset.split(s);
             if (!set.isEmpty()) {
                 // the network is fed as its input mode says: the inputs, or their swings
-                double[][] fed = nf.inputMode().trainingSet(set, nf.target(), nf.limbAxis()).inputs();
+                double[][] fed = nf.inputMode().trainingSet(set, nf.target(), nf.targetHemisphere(), nf.limbAxis())
+                        .inputs();
                 double[][] o = nf.network().forward(fed, set.size());
                 outputs.put(s, o);
-                reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.inputMode(), nf.limbAxis(), thresholdDeg));
+                reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.targetHemisphere(), nf.inputMode(),
+                        nf.limbAxis(), thresholdDeg));
                 double[][] in = set.inputs();
                 for (int i = 0; i < set.size(); i++) {
                     domain.add(in[0][i], in[1][i], in[2][i], in[3][i]);

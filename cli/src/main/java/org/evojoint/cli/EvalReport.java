@@ -22,8 +22,9 @@ final class EvalReport {
     /** Two tables, errors and classification: one row each would not fit a terminal. */
     static void print(PrintWriter w, String title, NetFile nf, Map<Split, ErrorReport> reports) {
         double threshold = reports.values().iterator().next().thresholdDeg(); // the same for every split
-        w.printf(Locale.ROOT, "%s%n  target %s, input mode %s, limb %s, %s%n", title, nf.target().label(),
-                nf.inputMode().label(), nf.limbAxis(), nf.joint().constraint());
+        w.printf(Locale.ROOT, "%s%n  target %s%s, input mode %s, limb %s, %s%n", title, nf.target().label(),
+                DatasetCommand.hemisphereNote(nf.targetHemisphere()), nf.inputMode().label(), nf.limbAxis(),
+                nf.joint().constraint());
         w.printf(Locale.ROOT, "  %-10s %9s %13s %13s %13s %13s %13s %13s%n", "split", "patterns", "SSE", "MSE",
                 "mean pyth", "max pyth", "mean ang deg", "max ang deg");
         reports.forEach((s, r) -> w.printf(Locale.ROOT, "  %-10s %9d %13.6g %13.6g %13.6g %13.6g %13.6g %13.6g%n",

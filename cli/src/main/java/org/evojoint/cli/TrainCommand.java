@@ -10,6 +10,7 @@ import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.experiment.ResultJson;
 import org.evojoint.experiment.RunDirectory;
@@ -67,6 +68,11 @@ final class TrainCommand implements Callable<Integer> {
                 throw new CliException(ExitCodes.BAD_INPUT, net + ": the net's target is " + nf.target().label()
                         + " but the configuration's dataset.target is " + rc.dataset().target().label());
             }
+            if (nf.targetHemisphere() != rc.dataset().targetHemisphere()) {
+                throw new CliException(ExitCodes.BAD_INPUT, net + ": the net's target hemisphere is "
+                        + nf.targetHemisphere().label() + " but the configuration's dataset.targetHemisphere is "
+                        + rc.dataset().targetHemisphere().label());
+            }
             if (nf.inputMode() != rc.dataset().inputMode()) {
                 // training would feed it inputs of the configuration's mode and record that mode in the result
                 throw new CliException(ExitCodes.BAD_INPUT, net + ": the net's input mode is "
@@ -84,6 +90,12 @@ final class TrainCommand implements Callable<Integer> {
             // the net would learn targets of one kind and be labelled with the other: refused, as eval does
             throw new CliException(ExitCodes.BAD_INPUT, data + ": its targets are " + inferred.label()
                     + " quaternions, but the configuration's dataset.target is " + rc.dataset().target().label());
+        }
+        TargetHemisphere sheet = data != null ? d.all().inferTargetHemisphere(rc.dataset().target()) : null;
+        if (sheet != null && sheet != rc.dataset().targetHemisphere()) {
+            throw new CliException(ExitCodes.BAD_INPUT, data + ": its targets are on the " + sheet.label()
+                    + " hemisphere, but the configuration's dataset.targetHemisphere is "
+                    + rc.dataset().targetHemisphere().label());
         }
         TrainingSummary summary;
         try {

@@ -12,6 +12,7 @@ import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.InvalidValueException;
 import org.evojoint.io.Json;
@@ -178,11 +179,14 @@ public final class ConfigReader {
         int test = s.int32("test", d.test());
         HemisphereMode hemisphere = s.choice("hemisphere", d.hemisphere(), HemisphereMode.class);
         TargetKind target = s.choice("target", d.target(), TargetKind.class);
+        TargetHemisphere targetHemisphere = s.choice("targetHemisphere", d.targetHemisphere(),
+                TargetHemisphere.class);
         OptionalDouble share = s.optionalNumber("invalidShare");
         long seed = s.integer("seed", d.seed());
         InputMode inputMode = s.choice("inputMode", d.inputMode(), InputMode.class);
         s.finish();
-        return new DatasetSpec(sampler, train, validation, test, hemisphere, target, share, seed, inputMode);
+        return new DatasetSpec(sampler, train, validation, test, hemisphere, target, share, seed, inputMode,
+                targetHemisphere);
     }
 
     /** {@code [min, max]}, or null when absent; the range rule is {@link SamplerSpec.SwingTwist}'s. */

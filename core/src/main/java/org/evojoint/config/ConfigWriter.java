@@ -6,12 +6,15 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.io.Json;
 import org.evojoint.quaternion.Vec3;
 
 /**
  * Writes a resolved configuration with every default spelled out, in the same keys {@link ConfigReader}
- * reads, so that {@code read(write(c))} equals {@code c}.
+ * reads, so that {@code read(write(c))} equals {@code c}. One exception: {@code dataset.targetHemisphere} is
+ * written only when it is not its default, {@code input}, so that configurations, run directories and nets
+ * written before the key existed are what is written now, byte for byte.
  */
 public final class ConfigWriter {
 
@@ -118,6 +121,10 @@ public final class ConfigWriter {
         o.put("test", d.test());
         o.put("hemisphere", d.hemisphere().label());
         o.put("target", d.target().label());
+        if (d.targetHemisphere() != TargetHemisphere.INPUT) {
+            // written only when not the default, so that files written before the key stay byte-identical
+            o.put("targetHemisphere", d.targetHemisphere().label());
+        }
         if (d.invalidShare().isPresent()) {
             o.put("invalidShare", d.invalidShare().getAsDouble());
         } else {

@@ -60,7 +60,7 @@ public final class DatasetGenerator {
         }
         Joint.Corrector corrector = joint.newCorrector();
         PatternSet.Builder out = new PatternSet.Builder(size);
-        double[] q = new double[4], k = new double[4], target = new double[4];
+        double[] q = new double[4], k = new double[4], target = new double[4], corrected = new double[4];
         int haveValid = 0, haveInvalid = 0, excluded = 0;
         long draws = 0, drawnValid = 0, drawnInvalid = 0;
         long budget = Math.max(MIN_BUDGET, DRAWS_PER_PATTERN * size);
@@ -97,12 +97,7 @@ public final class DatasetGenerator {
                 default:
                     break;
             }
-            if (spec.target() == TargetKind.CORRECTION) {
-                System.arraycopy(k, 0, target, 0, 4); // k depends on the rotation only, not on q's sign
-            } else {
-                // <k q, q> = k.w >= 0: the product is already on the input's side of the hypersphere
-                QuaternionArrays.multiply(k, 0, q, 0, target, 0);
-            }
+            target(spec, q, k, valid, corrected, target);
             out.add(q, target, valid);
             if (valid) {
                 haveValid++;
@@ -112,6 +107,34 @@ public final class DatasetGenerator {
         }
         excludedOut[0] = excluded;
         return out.build();
+    }
+
+    /**
+     * The target of the chosen input {@code q} with correction {@code k} into {@code target}. On the input's
+     * hemisphere: {@code k}, or {@code k q} (already there: {@code <k q, q> = k.w >= 0}). On the canonical one the
+     * same times the sign that gives {@code k q} a non-negative {@code w}, applied by negation (exact, so a valid
+     * input's correction is exactly {@code +-1} and its corrected orientation exactly {@code +-q}).
+     * {@code corrected} is scratch space.
+     */
+    static void target(DatasetSpec spec, double[] q, double[] k, boolean valid, double[] corrected, double[] target) {
+        if (valid) {
+            System.arraycopy(q, 0, corrected, 0, 4);
+        } else {
+            QuaternionArrays.multiply(k, 0, q, 0, corrected, 0);
+        }
+        boolean correction = spec.target() == TargetKind.CORRECTION;
+        if (spec.targetHemisphere() == TargetHemisphere.INPUT) {
+            if (correction) {
+                System.arraycopy(k, 0, target, 0, 4); // k depends on the rotation only, not on q's sign
+            } else {
+                QuaternionArrays.multiply(k, 0, q, 0, target, 0); // as before the key, bit for bit
+            }
+            return;
+        }
+        double sign = spec.targetHemisphere().sign(corrected, 0);
+        for (int c = 0; c < 4; c++) {
+            target[c] = sign * (correction ? k[c] : corrected[c]);
+        }
     }
 
     /**

@@ -19,9 +19,19 @@ import java.util.OptionalDouble;
  *                     (rejection sampling), a share in [0, 1]; when empty, the share is whatever the sampler gives
  * @param inputMode    what the networks trained on this dataset are fed ({@link InputMode}); the generated
  *                     patterns are the same either way
+ * @param targetHemisphere which of the two quaternions of each corrected orientation the targets stand for
+ *                     ({@link TargetHemisphere}); the inputs are the same either way
  */
 public record DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
-                          TargetKind target, OptionalDouble invalidShare, long seed, InputMode inputMode) {
+                          TargetKind target, OptionalDouble invalidShare, long seed, InputMode inputMode,
+                          TargetHemisphere targetHemisphere) {
+
+    /** With targets on the input's hemisphere, {@link TargetHemisphere#INPUT}. */
+    public DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
+                       TargetKind target, OptionalDouble invalidShare, long seed, InputMode inputMode) {
+        this(sampler, train, validation, test, hemisphere, target, invalidShare, seed, inputMode,
+                TargetHemisphere.INPUT);
+    }
 
     /** With the default input mode, {@link InputMode#SWING}. */
     public DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
@@ -33,8 +43,8 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
     public static final int MAX_SPLIT = 10_000_000;
 
     /**
-     * The defaults: swing sampling, 1000/500/1000 patterns, as sampled, corrections, no balancing, seed 1, and
-     * networks fed the swing ({@link InputMode#SWING}).
+     * The defaults: swing sampling, 1000/500/1000 patterns, as sampled, corrections on the input's hemisphere, no
+     * balancing, seed 1, and networks fed the swing ({@link InputMode#SWING}).
      */
     public static final DatasetSpec DEFAULT = new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
             HemisphereMode.AS_SAMPLED, TargetKind.CORRECTION, OptionalDouble.empty(), 1);
@@ -48,6 +58,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
         present("dataset.target", target);
         present("dataset.invalidShare", invalidShare);
         present("dataset.inputMode", inputMode);
+        present("dataset.targetHemisphere", targetHemisphere);
         if (invalidShare.isPresent()) {
             numberIn("dataset.invalidShare", invalidShare.getAsDouble(), 0, 1);
         }
@@ -80,6 +91,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
         private OptionalDouble invalidShare;
         private long seed;
         private InputMode inputMode;
+        private TargetHemisphere targetHemisphere;
 
         private Builder(DatasetSpec d) {
             sampler = d.sampler;
@@ -91,6 +103,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
             invalidShare = d.invalidShare;
             seed = d.seed;
             inputMode = d.inputMode;
+            targetHemisphere = d.targetHemisphere;
         }
 
         /** The sampler, and with it the twist range of {@code swing-twist}. */
@@ -129,6 +142,12 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
             return this;
         }
 
+        /** Which quaternion of each corrected orientation the targets stand for. */
+        public Builder targetHemisphere(TargetHemisphere v) {
+            targetHemisphere = v;
+            return this;
+        }
+
         /** Balancing: exactly this share of invalid patterns in every split. */
         public Builder invalidShare(double v) {
             invalidShare = OptionalDouble.of(v);
@@ -154,7 +173,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
 
         public DatasetSpec build() {
             return new DatasetSpec(sampler, train, validation, test, hemisphere, target, invalidShare, seed,
-                    inputMode);
+                    inputMode, targetHemisphere);
         }
     }
 }

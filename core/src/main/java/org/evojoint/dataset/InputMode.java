@@ -132,6 +132,21 @@ public enum InputMode implements Labeled {
      * {@code swing} sampler's patterns, whatever the limb axis) the result is the input itself.
      */
     public PatternSet trainingSet(PatternSet set, TargetKind target, Vec3 a) {
+        return trainingSet(set, target, TargetHemisphere.INPUT, a);
+    }
+
+    /**
+     * {@link #trainingSet(PatternSet, TargetKind, Vec3)} for targets on {@code hemisphere}. On
+     * {@link TargetHemisphere#INPUT} a swing's target is as said there. On {@link TargetHemisphere#CANONICAL} the
+     * swing {@code s} gets the target of the canonical sheet for {@code s} itself, so that it is a function of what
+     * the network is fed: with {@code k' = +-k} the pattern's correction ({@code T}, or {@code T q*} for
+     * {@code corrected}) and {@code c = +-k' s} with {@code w >= 0}, target {@code corrected} becomes {@code c} and
+     * {@code correction} becomes {@code c s* = +-k'}. A pattern whose input is its own swing keeps its target.
+     */
+    public PatternSet trainingSet(PatternSet set, TargetKind target, TargetHemisphere hemisphere, Vec3 a) {
+        if (hemisphere == TargetHemisphere.CANONICAL) {
+            return canonicalTrainingSet(set, target, a);
+        }
         if (this == QUATERNION) {
             return set;
         }
@@ -163,6 +178,44 @@ public enum InputMode implements Labeled {
                 }
             }
             valid[i] = set.valid(i);
+        }
+        return changed ? PatternSet.of(in, out, valid) : set;
+    }
+    private PatternSet canonicalTrainingSet(PatternSet set, TargetKind target, Vec3 a) {
+        if (this == QUATERNION) {
+            return set;
+        }
+        int n = set.size();
+        double[][] q = set.inputs(), tg = set.targets();
+        double[][] in = new double[4][n], out = new double[4][n];
+        boolean[] valid = new boolean[n];
+        double[] s = new double[4], k = new double[4], ks = new double[4];
+        boolean changed = false;
+        for (int i = 0; i < n; i++) {
+            swing(q[0][i], q[1][i], q[2][i], q[3][i], a.x(), a.y(), a.z(), s, 0);
+            boolean same = s[0] == q[0][i] && s[1] == q[1][i] && s[2] == q[2][i] && s[3] == q[3][i];
+            changed |= !same;
+            for (int c = 0; c < 4; c++) {
+                in[c][i] = s[c];
+                out[c][i] = tg[c][i];
+            }
+            valid[i] = set.valid(i);
+            if (same) {
+                continue;
+            }
+            if (target == TargetKind.CORRECTION) {
+                for (int c = 0; c < 4; c++) {
+                    k[c] = tg[c][i];
+                }
+            } else { // k' = T q*
+                QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], q[0][i], -q[1][i], -q[2][i],
+                        -q[3][i], k, 0);
+            }
+            QuaternionArrays.multiply(k[0], k[1], k[2], k[3], s[0], s[1], s[2], s[3], ks, 0);
+            double sign = TargetHemisphere.CANONICAL.sign(ks, 0);
+            for (int c = 0; c < 4; c++) {
+                out[c][i] = sign * (target == TargetKind.CORRECTION ? k[c] : ks[c]);
+            }
         }
         return changed ? PatternSet.of(in, out, valid) : set;
     }

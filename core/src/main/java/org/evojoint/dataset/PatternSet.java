@@ -3,6 +3,7 @@ package org.evojoint.dataset;
 import java.util.Arrays;
 
 import org.evojoint.quaternion.Quaternion;
+import org.evojoint.quaternion.QuaternionArrays;
 
 /**
  * An immutable set of patterns: input quaternions, target quaternions and validity flags, stored
@@ -93,8 +94,9 @@ public final class PatternSet {
 
     /**
      * The target representation these patterns are consistent with, judged by their valid patterns: with
-     * {@code correction} those have exactly the identity as target, with {@code corrected} exactly their input.
-     * Null when the valid patterns fit neither, or both (for example when there are none).
+     * {@code correction} those have exactly the identity (or, on the canonical target hemisphere, its negation) as
+     * target, with {@code corrected} exactly their input (or its negation). Null when the valid patterns fit
+     * neither, or both (for example when there are none).
      */
     public TargetKind inferTarget() {
         boolean identity = true, input = true;
@@ -102,10 +104,49 @@ public final class PatternSet {
             if (!valid[i]) {
                 continue;
             }
-            identity &= out[0][i] == 1 && out[1][i] == 0 && out[2][i] == 0 && out[3][i] == 0;
-            input &= out[0][i] == in[0][i] && out[1][i] == in[1][i] && out[2][i] == in[2][i] && out[3][i] == in[3][i];
+            double w = out[0][i];
+            identity &= (w == 1 || w == -1) && out[1][i] == 0 && out[2][i] == 0 && out[3][i] == 0;
+            boolean same = true, opposite = true;
+            for (int c = 0; c < 4; c++) {
+                same &= out[c][i] == in[c][i];
+                opposite &= out[c][i] == -in[c][i];
+            }
+            input &= same || opposite;
         }
         return identity == input ? null : identity ? TargetKind.CORRECTION : TargetKind.CORRECTED;
+    }
+
+    /**
+     * The target hemisphere these patterns are consistent with, for targets of kind {@code kind}: with every
+     * corrected orientation ({@code t q} for {@code correction}, {@code t} for {@code corrected}) on its input's
+     * side ({@code <t q, q> = t.w >= 0}, respectively {@code <t, q> >= 0}) they fit {@link TargetHemisphere#INPUT};
+     * with every corrected orientation canonical they fit {@link TargetHemisphere#CANONICAL}. Null when they fit
+     * neither, or both (as every set whose inputs and corrected orientations all have {@code w > 0} does).
+     */
+    public TargetHemisphere inferTargetHemisphere(TargetKind kind) {
+        boolean inputSide = true, canonical = true;
+        double[] t = new double[4], q = new double[4], c = new double[4];
+        for (int i = 0; i < size && (inputSide || canonical); i++) {
+            for (int k = 0; k < 4; k++) {
+                t[k] = out[k][i];
+                q[k] = in[k][i];
+            }
+            if (kind == TargetKind.CORRECTION) {
+                inputSide &= t[0] >= 0;
+                if (valid[i]) {
+                    for (int k = 0; k < 4; k++) {
+                        c[k] = t[0] * q[k];
+                    }
+                } else {
+                    QuaternionArrays.multiply(t, 0, q, 0, c, 0);
+                }
+            } else {
+                inputSide &= t[0] * q[0] + t[1] * q[1] + t[2] * q[2] + t[3] * q[3] >= 0;
+                System.arraycopy(t, 0, c, 0, 4);
+            }
+            canonical &= TargetHemisphere.CANONICAL.sign(c, 0) > 0;
+        }
+        return inputSide == canonical ? null : inputSide ? TargetHemisphere.INPUT : TargetHemisphere.CANONICAL;
     }
 
     /** The concatenation of several sets, in order. */

@@ -302,8 +302,8 @@ public final class EvolutionRun implements AutoCloseable {
         EvolutionResult result = result(config, d.data(), end, timed ? threads : 0, mutationRate(), layout.length(),
                 completed);
         if (completed) {
-            new NetFile(result.network(), config.dataset().target(), config.dataset().inputMode(), config.limbAxis(),
-                    config.constraint(),
+            new NetFile(result.network(), config.dataset().target(), config.dataset().targetHemisphere(),
+                    config.dataset().inputMode(), config.limbAxis(), config.constraint(),
                     ResultJson.provenance(config, result)).write(dir.resolve(BEST_NET));
             AtomicFiles.writeString(dir.resolve(SUMMARY), Json.write(ResultJson.summary(result)));
         }
@@ -318,7 +318,8 @@ public final class EvolutionRun implements AutoCloseable {
         Network net = best.network().foldGains();
         // train and validation are never empty in an evolution; an empty test split is left out
         Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(),
-                config.dataset().inputMode(), config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
+                config.dataset().targetHemisphere(), config.dataset().inputMode(), config.limbAxis(),
+                Metrics.DEFAULT_THRESHOLD_DEG);
         return new EvolutionResult(config.name(), completed, end.generation() + 1, config.evolution().population(),
                 config.evolution().seed(), config.dataset().seed(), end.bestGeneration(), best.fitness(),
                 bestIndividual.genome(), net, best.hidden(), best.links(), best.epochs(), best.epochBudget(),
@@ -327,7 +328,8 @@ public final class EvolutionRun implements AutoCloseable {
 
     /** The patterns the network is trained and scored on: those of the input mode ({@link InputMode#trainingSet}). */
     private static PatternSet fed(RunConfig config, PatternSet set) {
-        return config.dataset().inputMode().trainingSet(set, config.dataset().target(), config.limbAxis());
+        return config.dataset().inputMode().trainingSet(set, config.dataset().target(),
+                config.dataset().targetHemisphere(), config.limbAxis());
     }
 
     private static ThreadFactory daemonThreads() {

@@ -65,20 +65,21 @@ public final class TrainingRun {
                 : WeightInit.initialize(t, tc.weightInit(), tc.initRange(), Rng.stream(seed, 2));
         long t0 = System.nanoTime();
         InputMode mode = config.dataset().inputMode();
-        PatternSet fed = mode.trainingSet(data.train(), config.dataset().target(), config.limbAxis());
+        PatternSet fed = mode.trainingSet(data.train(), config.dataset().target(), config.dataset().targetHemisphere(),
+                config.limbAxis());
         TrainingResult r = tc.trainer().train(t, w0, fed, tc.maxEpochs(), tc.rprop().initialStep(), listener);
         if (r.cancelled()) {
             throw new CancellationException("the training was cancelled after " + r.epochs() + " epochs");
         }
         double seconds = (System.nanoTime() - t0) / 1e9;
         Network net = Network.of(t, r.params());
-        Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(), mode,
-                config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
+        Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(),
+                config.dataset().targetHemisphere(), mode, config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
         TrainingSummary summary = new TrainingSummary(net, r.epochs(), r.stopped(), r.mse(), t.hiddenCount(),
                 t.linkCount(), seconds, metrics, r.trajectory());
         AtomicFiles.writeString(dir.resolve(EvolutionRun.CONFIG), ConfigWriter.toJsonString(config));
-        new NetFile(net, config.dataset().target(), mode, config.limbAxis(), config.constraint(),
-                ResultJson.provenance(config, seed, summary)).write(dir.resolve(NET));
+        new NetFile(net, config.dataset().target(), config.dataset().targetHemisphere(), mode, config.limbAxis(),
+                config.constraint(), ResultJson.provenance(config, seed, summary)).write(dir.resolve(NET));
         double denom = (double) data.train().size() * t.outputCount();
         double[] traj = r.trajectory();
         AtomicFiles.writeText(dir.resolve(CURVE), w -> {

@@ -7,6 +7,7 @@ import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Network;
 import org.evojoint.quaternion.QuaternionArrays;
@@ -71,11 +72,23 @@ public final class Metrics {
         return evaluate(data, outputs, target, InputMode.QUATERNION, limbAxis, thresholdDeg);
     }
 
-    /** All measures of {@code net} on {@code data}, fed as {@code mode} says. */
+    /** All measures of {@code net} on {@code data}, fed as {@code mode} says, targets on the input's hemisphere. */
     public static ErrorReport evaluate(Network net, PatternSet data, TargetKind target, InputMode mode,
                                        Vec3 limbAxis, double thresholdDeg) {
-        double[][] in = mode.trainingSet(data, target, limbAxis).inputs();
-        return evaluate(data, net.forward(in, data.size()), target, mode, limbAxis, thresholdDeg);
+        return evaluate(net, data, target, TargetHemisphere.INPUT, mode, limbAxis, thresholdDeg);
+    }
+
+    /** All measures of {@code net} on {@code data} with targets on {@code hemisphere}, fed as {@code mode} says. */
+    public static ErrorReport evaluate(Network net, PatternSet data, TargetKind target, TargetHemisphere hemisphere,
+                                       InputMode mode, Vec3 limbAxis, double thresholdDeg) {
+        double[][] in = mode.trainingSet(data, target, hemisphere, limbAxis).inputs();
+        return evaluate(data, net.forward(in, data.size()), target, hemisphere, mode, limbAxis, thresholdDeg);
+    }
+
+    /** {@link #evaluateSplits(Network, Dataset, TargetKind, TargetHemisphere, InputMode, Vec3, double)} on the input's hemisphere. */
+    public static Map<Split, ErrorReport> evaluateSplits(Network net, Dataset data, TargetKind target,
+                                                         InputMode mode, Vec3 limbAxis, double thresholdDeg) {
+        return evaluateSplits(net, data, target, TargetHemisphere.INPUT, mode, limbAxis, thresholdDeg);
     }
 
     /**
@@ -83,25 +96,38 @@ public final class Metrics {
      * order; an empty split has no entry. What runs report and record in their net files.
      */
     public static Map<Split, ErrorReport> evaluateSplits(Network net, Dataset data, TargetKind target,
-                                                         InputMode mode, Vec3 limbAxis, double thresholdDeg) {
+                                                         TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
+                                                         double thresholdDeg) {
         Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             if (!set.isEmpty()) {
-                metrics.put(s, evaluate(net, set, target, mode, limbAxis, thresholdDeg));
+                metrics.put(s, evaluate(net, set, target, hemisphere, mode, limbAxis, thresholdDeg));
             }
         }
         return metrics;
     }
 
     /**
-     * All measures of the outputs {@code outputs[c][i]} of a network fed as {@code mode} says (the outputs for
-     * the inputs {@code mode.trainingSet(data, target, limbAxis).inputs()}) on {@code data}.
+     * {@link #evaluate(PatternSet, double[][], TargetKind, TargetHemisphere, InputMode, Vec3, double)} with targets
+     * on the input's hemisphere.
      */
     public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target, InputMode mode,
                                        Vec3 limbAxis, double thresholdDeg) {
+        return evaluate(data, outputs, target, TargetHemisphere.INPUT, mode, limbAxis, thresholdDeg);
+    }
+
+    /**
+     * All measures of the outputs {@code outputs[c][i]} of a network fed as {@code mode} says (the outputs for
+     * the inputs {@code mode.trainingSet(data, target, hemisphere, limbAxis).inputs()}) on {@code data}, whose
+     * targets are on {@code hemisphere}. Only SSE and MSE depend on the hemisphere (in swing mode, through the
+     * swings' targets): the other measures compare rotations, or take the nearer of {@code t} and {@code -t}.
+     */
+    public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target,
+                                       TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
+                                       double thresholdDeg) {
         int n = data.size();
-        PatternSet fed = mode.trainingSet(data, target, limbAxis);
+        PatternSet fed = mode.trainingSet(data, target, hemisphere, limbAxis);
         double[][] in = data.inputs(), tg = data.targets(), s = fed.inputs();
         double threshold = Math.toRadians(thresholdDeg);
         double[][] ft = fed.targets();

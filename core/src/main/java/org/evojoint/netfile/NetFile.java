@@ -20,6 +20,7 @@ import org.evojoint.config.ConstraintConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.AtomicFiles;
 import org.evojoint.io.InputFileException;
@@ -54,18 +55,25 @@ import org.evojoint.quaternion.Vec3;
  *
  * @param network    the network (gain 1 everywhere: any gains are folded here)
  * @param target     what the outputs represent
+ * @param targetHemisphere which of the two quaternions of each corrected orientation the outputs were trained to
+ *                   give ({@code io.targetHemisphere}, version 3; a file without it means {@code input})
  * @param inputMode  what the network is fed for an orientation {@code q}: {@code q} or its swing
  *                   ({@code io.inputMode}; a file without it, as every version-1 file, means {@code quaternion})
  * @param limbAxis   the limb's rest direction (normalised here)
  * @param constraint the constraint the network was trained on
  * @param provenance free-form metadata (resolved configuration, seed, fitness, metrics, ...)
  */
-public record NetFile(Network network, TargetKind target, InputMode inputMode, Vec3 limbAxis,
-                      ConstraintConfig constraint, ObjectNode provenance) {
+public record NetFile(Network network, TargetKind target, TargetHemisphere targetHemisphere, InputMode inputMode,
+                      Vec3 limbAxis, ConstraintConfig constraint, ObjectNode provenance) {
 
     public static final String FORMAT = "evojoint-net";
-    /** The version written; version 1 (without {@code io.inputMode}) is read too. */
-    public static final int VERSION = 2;
+    /**
+     * The newest version, written for nets with targets on the canonical hemisphere ({@code io.targetHemisphere});
+     * every other net is written as version 2, byte for byte as before that key, and versions 1 and 2 are read.
+     */
+    public static final int VERSION = 3;
+    /** The version of nets whose targets are on the input's hemisphere. */
+    public static final int VERSION_INPUT_HEMISPHERE = 2;
     /** The quaternion components, in the order of the four inputs and of the four outputs. */
     public static final List<String> COMPONENTS = List.of("w", "x", "y", "z");
     private static final JsonNodeFactory F = JsonNodeFactory.instance;
@@ -74,12 +82,15 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
     private static final List<String> NODE_KEYS = List.of("id", "role", "name", "activation", "bias");
     private static final List<String> LINK_KEYS = List.of("from", "to", "weight");
     private static final List<String> IO_KEYS_V1 = List.of("inputs", "outputs", "target", "limbAxis");
-    private static final List<String> IO_KEYS = List.of("inputs", "outputs", "target", "inputMode", "limbAxis");
+    private static final List<String> IO_KEYS_V2 = List.of("inputs", "outputs", "target", "inputMode", "limbAxis");
+    private static final List<String> IO_KEYS = List.of("inputs", "outputs", "target", "targetHemisphere",
+            "inputMode", "limbAxis");
     /** {@link #COMPONENTS} as the JSON array {@code io.inputs} and {@code io.outputs} may give. */
     private static final ArrayNode COMPONENT_ARRAY = F.arrayNode().add("w").add("x").add("y").add("z");
 
     public NetFile {
         Objects.requireNonNull(target, "target");
+        Objects.requireNonNull(targetHemisphere, "targetHemisphere");
         Objects.requireNonNull(inputMode, "inputMode");
         Objects.requireNonNull(constraint, "constraint");
         network = network.foldGains();
@@ -91,6 +102,12 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
         limbAxis = limbAxis.normalize();
         constraint = normalized(constraint);
         provenance = provenance == null ? F.objectNode() : provenance.deepCopy();
+    }
+
+    /** A net whose targets are on the input's hemisphere ({@link TargetHemisphere#INPUT}). */
+    public NetFile(Network network, TargetKind target, InputMode inputMode, Vec3 limbAxis,
+                   ConstraintConfig constraint, ObjectNode provenance) {
+        this(network, target, TargetHemisphere.INPUT, inputMode, limbAxis, constraint, provenance);
     }
 
     /** A net fed the orientation itself ({@link InputMode#QUATERNION}), the paper's input. */
@@ -124,7 +141,7 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
         Topology t = network.topology();
         ObjectNode root = F.objectNode();
         root.put("format", FORMAT);
-        root.put("version", VERSION);
+        root.put("version", targetHemisphere == TargetHemisphere.INPUT ? VERSION_INPUT_HEMISPHERE : VERSION);
         ArrayNode nodes = root.putArray("nodes");
         int firstOutput = t.nodeCount() - t.outputCount();
         for (int j = 0; j < t.nodeCount(); j++) {
@@ -156,6 +173,9 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
             outs.add(c);
         }
         io.put("target", target.label());
+        if (targetHemisphere != TargetHemisphere.INPUT) {
+            io.put("targetHemisphere", targetHemisphere.label());
+        }
         io.put("inputMode", inputMode.label());
         io.set("limbAxis", ConfigWriter.direction(limbAxis));
         root.set("constraint", ConfigWriter.constraint(constraint));
@@ -191,10 +211,11 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
         top.allowOnly(TOP_KEYS);
         Parsed net = network(top.objects("nodes"), top.objects("links"));
         JsonObjectReader io = top.requiredObject("io");
-        io.allowOnly(version == 1 ? IO_KEYS_V1 : IO_KEYS);
+        io.allowOnly(version == 1 ? IO_KEYS_V1 : version == 2 ? IO_KEYS_V2 : IO_KEYS);
         components(io, "inputs");
         components(io, "outputs");
         TargetKind target = io.requiredChoice("target", TargetKind.class);
+        TargetHemisphere hemisphere = io.choice("targetHemisphere", TargetHemisphere.INPUT, TargetHemisphere.class);
         InputMode mode = io.choice("inputMode", InputMode.QUATERNION, InputMode.class);
         Vec3 limbAxis = ConfigReader.requiredDirection(io, "limbAxis");
         ConstraintConfig constraint = ConfigReader.constraint(top.requiredObject("constraint"), limbAxis);
@@ -203,7 +224,8 @@ public record NetFile(Network network, TargetKind target, InputMode inputMode, V
             JsonObjectReader.of(prov, "provenance");
         }
         ObjectNode provenance = (ObjectNode) prov;
-        return new NetFile(Network.of(net.topology, net.params), target, mode, limbAxis, constraint, provenance);
+        return new NetFile(Network.of(net.topology, net.params), target, hemisphere, mode, limbAxis, constraint,
+                provenance);
     }
 
     private record Parsed(Topology topology, double[] params) {

@@ -88,7 +88,8 @@ final class DatasetUpdater {
 
     /**
      * For a net just opened: when no dataset is shown or the shown one is for another joint, generates the default
-     * dataset ({@link DatasetSpec#DEFAULT} with the net's target and input mode) for the net's joint.
+     * dataset ({@link DatasetSpec#DEFAULT} with the net's target, target hemisphere and input mode) for the net's
+     * joint.
      */
     void netOpened(NetFile net, String label) {
         JointKey joint = JointKey.of(net.limbAxis(), net.constraint());
@@ -96,7 +97,8 @@ final class DatasetUpdater {
         if (sameJoint) {
             return;
         }
-        DatasetSpec spec = DatasetSpec.DEFAULT.toBuilder().target(net.target()).inputMode(net.inputMode()).build();
+        DatasetSpec spec = DatasetSpec.DEFAULT.toBuilder().target(net.target())
+                .targetHemisphere(net.targetHemisphere()).inputMode(net.inputMode()).build();
         Joint j = net.joint();
         submit(0, joint, spec, () -> DatasetGenerator.generate(j, spec), j, "default dataset for " + label);
     }

@@ -97,7 +97,7 @@ public final class LimbScene {
         }
         // the test split's metrics exactly as evojoint eval computes and prints them
         ErrorReport report = net != null && n > 0 ? Metrics.evaluate(net.network(), t, net.target(),
-                net.inputMode(), net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG) : null;
+                net.targetHemisphere(), net.inputMode(), net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG) : null;
         return new LimbScene(joint, label, net != null, test, ideal, network, errors, valid,
                 endpoints(dataset.train(), axis), endpoints(dataset.validation(), axis), report);
     }

@@ -44,8 +44,8 @@ final class MemberExport {
         ObjectNode validation = p.putObject("validation");
         validation.put("sse", m.validationSse());
         validation.put("mse", m.validationMse());
-        NetFile net = new NetFile(m.network(), config.dataset().target(), config.dataset().inputMode(),
-                config.limbAxis(), config.constraint(), p);
+        NetFile net = new NetFile(m.network(), config.dataset().target(), config.dataset().targetHemisphere(),
+                config.dataset().inputMode(), config.limbAxis(), config.constraint(), p);
         return new ShownNet(net, "generation " + g.number() + ", rank " + row.rank(), null);
     }
 

@@ -16,6 +16,7 @@ import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 
 /**
@@ -36,6 +37,8 @@ public final class DatasetFields {
     private final IntegerProperty test = new SimpleIntegerProperty(this, "test");
     private final ObjectProperty<HemisphereMode> hemisphere = new SimpleObjectProperty<>(this, "hemisphere");
     private final ObjectProperty<TargetKind> target = new SimpleObjectProperty<>(this, "target");
+    private final ObjectProperty<TargetHemisphere> targetHemisphere =
+            new SimpleObjectProperty<>(this, "targetHemisphere");
     private final ObjectProperty<InputMode> inputMode = new SimpleObjectProperty<>(this, "inputMode");
     /** Null: no balancing (the share is whatever the sampler gives). */
     private final ObjectProperty<Double> invalidShare = new SimpleObjectProperty<>(this, "invalidShare");
@@ -47,7 +50,7 @@ public final class DatasetFields {
     /** Every property, for a listener on all of them. */
     List<Observable> observables() {
         return List.of(samplerKind, twistMinDeg, twistMaxDeg, swingSpan, train, validation, test, hemisphere, target,
-                inputMode, invalidShare, seed);
+                targetHemisphere, inputMode, invalidShare, seed);
     }
 
     void show(DatasetSpec d) {
@@ -62,6 +65,7 @@ public final class DatasetFields {
         test.set(d.test());
         hemisphere.set(d.hemisphere());
         target.set(d.target());
+        targetHemisphere.set(d.targetHemisphere());
         inputMode.set(d.inputMode());
         invalidShare.set(d.invalidShare().isPresent() ? d.invalidShare().getAsDouble() : null);
         seed.set(d.seed());
@@ -71,7 +75,7 @@ public final class DatasetFields {
     DatasetSpec build() {
         DatasetSpec.Builder b = DatasetSpec.builder().sampler(sampler()).train(train.get())
                 .validation(validation.get()).test(test.get()).hemisphere(hemisphere.get()).target(target.get())
-                .inputMode(inputMode.get()).seed(seed.get());
+                .targetHemisphere(targetHemisphere.get()).inputMode(inputMode.get()).seed(seed.get());
         Double share = invalidShare.get();
         return (share == null ? b.unbalanced() : b.invalidShare(share)).build();
     }
@@ -98,6 +102,8 @@ public final class DatasetFields {
     public IntegerProperty testProperty() { return test; }
     public ObjectProperty<HemisphereMode> hemisphereProperty() { return hemisphere; }
     public ObjectProperty<TargetKind> targetProperty() { return target; }
+    /** {@code dataset.targetHemisphere}: which quaternion of each corrected orientation the targets stand for. */
+    public ObjectProperty<TargetHemisphere> targetHemisphereProperty() { return targetHemisphere; }
     public ObjectProperty<InputMode> inputModeProperty() { return inputMode; }
     /** The exact invalid share of every split; null for none (no balancing). */
     public ObjectProperty<Double> invalidShareProperty() { return invalidShare; }

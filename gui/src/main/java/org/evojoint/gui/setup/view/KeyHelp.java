@@ -46,6 +46,11 @@ public final class KeyHelp {
                         + " (evojoint's own experiment)")),
         entry("dataset.target", new Help("\"correction\", \"corrected\"", "\"correction\"",
                 "what the network outputs: k, or k q")),
+        entry("dataset.targetHemisphere", new Help("\"input\", \"canonical\"", "\"input\"",
+                "which of the two quaternions q', -q' of the corrected orientation the target stands for: the one"
+                        + " on the input's side (k, or k q), or the one with w ≥ 0 whatever the input's side (the"
+                        + " paper's one-sheet fix, paper-datasets.md); written to configurations and nets only when"
+                        + " canonical (datasets.md)")),
         entry("dataset.invalidShare", new Help("number in [0, 1] or null", "null",
                 "when set, the exact share of invalid patterns in every split")),
         entry("dataset.seed", new Help("integer (64-bit)", "1", "the dataset's random seed")),

@@ -15,6 +15,7 @@ import org.evojoint.config.Connectivity;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Activation;
 import org.evojoint.training.RpropVariant;
@@ -65,6 +66,8 @@ final class SetupSections {
         f.integer("dataset.test", "Test patterns", m.testProperty());
         f.choice("dataset.hemisphere", "Hemisphere", m.hemisphereProperty(), HemisphereMode.values());
         f.choice("dataset.target", "Target", m.targetProperty(), TargetKind.values());
+        f.choice("dataset.targetHemisphere", "Target hemisphere", m.dataset().targetHemisphereProperty(),
+                TargetHemisphere.values());
         f.choice("dataset.inputMode", "Input mode", m.inputModeProperty(), InputMode.values());
         f.optionalNumber("dataset.invalidShare", "Invalid share", m.invalidShareProperty(),
                 "none: as sampled (no balancing)");
