@@ -97,7 +97,7 @@ public final class DatasetGenerator {
                 default:
                     break;
             }
-            target(spec, q, k, valid, corrected, target);
+            target(spec, q, k, corrected, target);
             out.add(q, target, valid);
             if (valid) {
                 haveValid++;
@@ -112,27 +112,16 @@ public final class DatasetGenerator {
     /**
      * The target of the chosen input {@code q} with correction {@code k} into {@code target}. On the input's
      * hemisphere: {@code k}, or {@code k q} (already there: {@code <k q, q> = k.w >= 0}). On the canonical one the
-     * same times the sign that gives {@code k q} a non-negative {@code w}, applied by negation (exact, so a valid
-     * input's correction is exactly {@code +-1} and its corrected orientation exactly {@code +-q}).
-     * {@code corrected} is scratch space.
+     * same times the sign that gives {@code k q} a non-negative {@code w}, applied by negation: exact, so a valid
+     * input's correction is exactly {@code +-1}, and where the sign is 1 the target is the input sheet's, bit for
+     * bit. {@code corrected} is scratch space.
      */
-    static void target(DatasetSpec spec, double[] q, double[] k, boolean valid, double[] corrected, double[] target) {
-        if (valid) {
-            System.arraycopy(q, 0, corrected, 0, 4);
-        } else {
-            QuaternionArrays.multiply(k, 0, q, 0, corrected, 0);
-        }
+    static void target(DatasetSpec spec, double[] q, double[] k, double[] corrected, double[] target) {
         boolean correction = spec.target() == TargetKind.CORRECTION;
-        if (spec.targetHemisphere() == TargetHemisphere.INPUT) {
-            if (correction) {
-                System.arraycopy(k, 0, target, 0, 4); // k depends on the rotation only, not on q's sign
-            } else {
-                QuaternionArrays.multiply(k, 0, q, 0, target, 0); // as before the key, bit for bit
-            }
-            return;
-        }
+        QuaternionArrays.multiply(k, 0, q, 0, corrected, 0);
         double sign = spec.targetHemisphere().sign(corrected, 0);
         for (int c = 0; c < 4; c++) {
+            // k depends on the rotation only, not on q's sign; k q is on the input's side
             target[c] = sign * (correction ? k[c] : corrected[c]);
         }
     }
