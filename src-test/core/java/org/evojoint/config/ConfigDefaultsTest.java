@@ -8,6 +8,7 @@ import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.quaternion.Vec3;
 import org.junit.jupiter.api.Test;
@@ -86,6 +87,25 @@ class ConfigDefaultsTest {
                 InputMode.QUATERNION));
         assertThat(ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}").dataset()
                 .inputMode()).as("the default for new nets").isEqualTo(InputMode.SWING);
+    }
+
+    @Test
+    void theTargetHemisphereIsReadAndWrittenOnlyWhenNotTheDefault() {
+        String cone = "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}";
+        RunConfig plain = ConfigReader.parse(cone + "}");
+        RunConfig input = ConfigReader.parse(cone + ", \"dataset\": {\"targetHemisphere\": \"input\"}}");
+        RunConfig canonical = ConfigReader.parse(cone + ", \"dataset\": {\"targetHemisphere\": \"canonical\"}}");
+
+        assertThat(plain.dataset().targetHemisphere()).isEqualTo(TargetHemisphere.INPUT);
+        assertThat(input).isEqualTo(plain);
+        assertThat(canonical.dataset()).isEqualTo(plain.dataset().toBuilder()
+                .targetHemisphere(TargetHemisphere.CANONICAL).build());
+        // the default is not spelled out, so resolved configurations written before the key are written so still
+        assertThat(ConfigWriter.toJsonString(input)).doesNotContain("targetHemisphere")
+                .isEqualTo(ConfigWriter.toJsonString(plain));
+        assertThat(ConfigWriter.toJson(canonical).get("dataset").get("targetHemisphere").asText())
+                .isEqualTo("canonical");
+        assertThat(ConfigReader.parse(ConfigWriter.toJsonString(canonical))).isEqualTo(canonical);
     }
 
     @Test

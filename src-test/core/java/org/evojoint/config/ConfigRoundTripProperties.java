@@ -8,7 +8,9 @@ import java.util.OptionalDouble;
 
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Activation;
 import org.evojoint.quaternion.Quaternion;
@@ -225,7 +227,7 @@ class ConfigRoundTripProperties {
                         .map(l -> new SamplerSpec.SwingTwist(Math.min(l.get(0), l.get(1)), Math.max(l.get(0), l.get(1)))));
         Arbitrary<OptionalDouble> shares = Arbitraries.oneOf(Arbitraries.just(OptionalDouble.empty()),
                 fullDoubles(0, 1).map(OptionalDouble::of), Arbitraries.of(0.0, 1.0).map(OptionalDouble::of));
-        return Builders.withBuilder(() -> new Object[8])
+        return Builders.withBuilder(() -> new Object[9])
                 .use(samplers).in((a, v) -> { a[0] = v; return a; })
                 .use(Arbitraries.integers().between(1, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[1] = v; return a; })
                 .use(Arbitraries.integers().between(0, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[2] = v; return a; })
@@ -234,7 +236,9 @@ class ConfigRoundTripProperties {
                 .use(Arbitraries.of(TargetKind.class)).in((a, v) -> { a[5] = v; return a; })
                 .use(shares).in((a, v) -> { a[6] = v; return a; })
                 .use(Arbitraries.longs()).in((a, v) -> { a[7] = v; return a; })
+                .use(Arbitraries.of(TargetHemisphere.class)).in((a, v) -> { a[8] = v; return a; })
                 .build(a -> new DatasetSpec((SamplerSpec) a[0], (int) a[1], (int) a[2], (int) a[3],
-                        (HemisphereMode) a[4], (TargetKind) a[5], (OptionalDouble) a[6], (long) a[7]));
+                        (HemisphereMode) a[4], (TargetKind) a[5], (OptionalDouble) a[6], (long) a[7],
+                        InputMode.SWING, (TargetHemisphere) a[8]));
     }
 }

@@ -16,6 +16,7 @@ import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
@@ -86,6 +87,41 @@ class NetworkCorrectorTest {
                 assertThat(compared[i]).isEqualTo(alone);
             }
         }
+    }
+
+    /**
+     * A net trained on the canonical target hemisphere: both paths put its corrected orientations on the sheet
+     * {@code w >= 0}, the same rotations (and, where they have {@code w >= 0}, the same bits) as the same network
+     * labelled with the input's hemisphere.
+     */
+    @Test
+    void aCanonicalNetsCorrectedOrientationsAreOnItsSheet() {
+        SplittableRandom rnd = new SplittableRandom(63);
+        int n = 300;
+        double[][] q = rotations(rnd, n);
+        int flipped = 0;
+        for (int k = 0; k < 4; k++) {
+            Rng rng = Rng.seeded(100 + k);
+            Topology t = Nets.randomTopology(rng, 3 + k, 0.6, false);
+            Network net = Network.of(t, Nets.randomParams(t, 2, rng));
+            TargetKind target = TargetKind.values()[k % 2];
+            InputMode mode = InputMode.values()[k / 2];
+            NetworkCorrector canonical = new NetworkCorrector(new NetFile(net, target, TargetHemisphere.CANONICAL,
+                    mode, Vec3.Y, POLYGON, null));
+            NetworkCorrector input = new NetworkCorrector(new NetFile(net, target, mode, Vec3.Y, POLYGON, null));
+            double[][] batch = new double[4][n], today = new double[4][n];
+            canonical.correct(q, n, batch);
+            input.correct(q, n, today);
+            for (int i = 0; i < n; i++) {
+                Quaternion c = row(batch, i), before = row(today, i);
+                assertThat(c).isEqualTo(canonical.correct(row(q, i))).isEqualTo(canonical.compare(row(q, i))
+                        .netCorrected());
+                assertThat(c.w()).isGreaterThanOrEqualTo(0);
+                assertThat(c).isEqualTo(before.w() >= 0 ? before : before.negate());
+                flipped += before.w() < 0 ? 1 : 0;
+            }
+        }
+        assertThat(flipped).isPositive();
     }
 
     @Test

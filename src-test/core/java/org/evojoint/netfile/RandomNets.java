@@ -10,6 +10,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
@@ -114,10 +115,14 @@ final class RandomNets {
         }
         ObjectNode prov = com.fasterxml.jackson.databind.node.JsonNodeFactory.instance.objectNode();
         prov.put("createdBy", "RandomNets");
-        prov.put("seed", rnd.nextLong());
+        long seed = rnd.nextLong();
+        prov.put("seed", seed);
         prov.put("fitness", rnd.nextDouble());
         TargetKind target = rnd.nextBoolean() ? TargetKind.CORRECTION : TargetKind.CORRECTED;
-        return new NetFile(net, target, rnd.nextBoolean() ? InputMode.SWING : InputMode.QUATERNION, axis, c, prov);
+        // from a draw already made, so that the other nets these streams give stay as they were
+        TargetHemisphere sheet = (seed & 1) == 0 ? TargetHemisphere.INPUT : TargetHemisphere.CANONICAL;
+        return new NetFile(net, target, sheet, rnd.nextBoolean() ? InputMode.SWING : InputMode.QUATERNION, axis, c,
+                prov);
     }
 
     /**

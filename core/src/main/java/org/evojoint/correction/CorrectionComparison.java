@@ -20,7 +20,8 @@ import org.evojoint.quaternion.Quaternion;
  *                         {@code correction}), or {@code o} times the inverse of the network's input (target
  *                         {@code corrected})
  * @param netCorrected     the network-corrected orientation {@code k q} (for target {@code corrected} fed
- *                         {@code q} itself, {@code o})
+ *                         {@code q} itself, {@code o}), negated when the net's targets are on the canonical
+ *                         hemisphere and its {@code w} is negative
  * @param exact            the exact correction of {@code q}
  * @param angleDeg         the geodesic angle between the network-corrected and the exact corrected orientations
  * @param endpointDistance the distance between the limb endpoints under those two orientations (the Pythagorean

@@ -5,6 +5,7 @@ import java.util.Objects;
 import org.evojoint.constraint.Correction;
 import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.netfile.NetFile;
@@ -26,6 +27,10 @@ import org.evojoint.quaternion.Vec3;
  * design, and the output is applied by the same code ({@link Metrics#networkCorrected}), so a row corrected in a
  * batch equals the same orientation corrected alone, bit for bit.
  *
+ * <p>The corrected orientation is returned on the net's target hemisphere ({@link NetFile#targetHemisphere()}):
+ * for a net trained on the canonical sheet it is negated when its {@code w} is negative (the rotation is the same),
+ * so that it is the quaternion the net was trained to point at; otherwise it is as the output gives it.
+ *
  * <p>Orientations must be unit quaternions (normalise them first: the network's correction is applied to
  * {@code q} as given). Not thread-safe: one corrector per thread; the net file is immutable and may be shared.
  */
@@ -33,6 +38,7 @@ public final class NetworkCorrector {
 
     private final NetFile net;
     private final TargetKind target;
+    private final TargetHemisphere sheet;
     private final InputMode mode;
     private final Vec3 axis;
     private final double[] params;
@@ -59,6 +65,7 @@ public final class NetworkCorrector {
             throw new IllegalArgumentException("the threshold must be in [0, 180] degrees, got " + thresholdDeg);
         }
         this.target = net.target();
+        this.sheet = net.targetHemisphere();
         this.mode = net.inputMode();
         this.axis = net.limbAxis();
         this.params = net.network().parameters();
@@ -122,6 +129,19 @@ public final class NetworkCorrector {
             c2[i] = ow * qy - ox * qz + oy * qw + oz * qx;
             c3[i] = ow * qz + ox * qy - oy * qx + oz * qw;
         }
+        if (sheet != TargetHemisphere.INPUT) {
+            double[] c = new double[4];
+            for (int i = 0; i < n; i++) {
+                for (int k = 0; k < 4; k++) {
+                    c[k] = corrected[k][i];
+                }
+                if (sheet.sign(c, 0) < 0) {
+                    for (int k = 0; k < 4; k++) {
+                        corrected[k][i] = -c[k];
+                    }
+                }
+            }
+        }
     }
 
     /**
@@ -146,6 +166,7 @@ public final class NetworkCorrector {
         query.evaluate(s, 0, o, 0);
         Metrics.unitOrIdentity(o);
         Metrics.networkCorrected(o, q.w(), q.x(), q.y(), q.z(), s[0], s[1], s[2], s[3], target, corrected);
+        onSheet(corrected);
         return Quaternion.of(corrected, 0);
     }
 
@@ -176,6 +197,16 @@ public final class NetworkCorrector {
         Metrics.unitOrIdentity(o);
         Metrics.networkCorrected(o, q[0][i], q[1][i], q[2][i], q[3][i], fed[0][i], fed[1][i], fed[2][i], fed[3][i],
                 target, corrected);
+        onSheet(corrected);
+    }
+
+    /** {@code c} negated when the net's target hemisphere puts the rotation's other quaternion there. */
+    private void onSheet(double[] c) {
+        if (sheet.sign(c, 0) < 0) {
+            for (int k = 0; k < 4; k++) {
+                c[k] = -c[k];
+            }
+        }
     }
 
     /** The comparison for the input {@code q}, fed as {@code in}, with raw output {@code r}: one code for both paths. */
@@ -184,6 +215,7 @@ public final class NetworkCorrector {
         Metrics.unitOrIdentity(u);
         double[] c = new double[4];
         Metrics.networkCorrected(u, q.w(), q.x(), q.y(), q.z(), in.w(), in.x(), in.y(), in.z(), target, c);
+        onSheet(c);
         Quaternion netCorrected = Quaternion.of(c, 0);
         Quaternion netCorrection;
         if (target == TargetKind.CORRECTION) {
@@ -193,6 +225,7 @@ public final class NetworkCorrector {
             QuaternionArrays.multiply(u[0], u[1], u[2], u[3], in.w(), -in.x(), -in.y(), -in.z(), k, 0);
             netCorrection = Quaternion.of(k, 0);
         }
+
         Correction e = joint.correct(q);
         double turn = Metrics.turn(u, in.w(), in.x(), in.y(), in.z(), target);
         return new CorrectionComparison(q, target, mode, in, Quaternion.of(r, 0), netCorrection, netCorrected, e,
