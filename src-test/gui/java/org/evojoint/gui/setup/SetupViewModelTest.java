@@ -21,6 +21,7 @@ import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.SamplerSpec;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.network.Activation;
 import org.evojoint.quaternion.Vec3;
@@ -252,6 +253,7 @@ class SetupViewModelTest {
         m.testProperty().set(13);
         m.hemisphereProperty().set(HemisphereMode.BOTH);
         m.targetProperty().set(TargetKind.CORRECTED);
+        m.dataset().targetHemisphereProperty().set(TargetHemisphere.CANONICAL);
         m.inputModeProperty().set(InputMode.QUATERNION);
         m.invalidShareProperty().set(0.3);
         m.datasetSeedProperty().set(-7);
@@ -300,7 +302,7 @@ class SetupViewModelTest {
                 new ConstraintConfig.Cone(new Vec3(0, 0, 1), 33),
                 DatasetSpec.builder().sampler(new SamplerSpec.SwingTwist(-45, 90)).splits(11, 12, 13)
                         .hemisphere(HemisphereMode.BOTH).target(TargetKind.CORRECTED).inputMode(InputMode.QUATERNION)
-                        .invalidShare(0.3).seed(-7).build(),
+                        .targetHemisphere(TargetHemisphere.CANONICAL).invalidShare(0.3).seed(-7).build(),
                 EvolutionConfig.builder().generations(9).population(8).maxHidden(6).connectivity(Connectivity.LAYERED)
                         .hiddenLayers(2).evolveLinks(false).evolveHidden(false).evolveEpochs(false)
                         .evolveInitialStep(true).evolveActivations(true).evolveTemplates(true)

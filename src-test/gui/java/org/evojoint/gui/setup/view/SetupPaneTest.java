@@ -12,6 +12,7 @@ import javafx.scene.Node;
 import javafx.scene.Parent;
 import javafx.scene.Scene;
 import javafx.scene.control.Button;
+import javafx.scene.control.ComboBox;
 import javafx.scene.control.Label;
 import javafx.scene.control.TableView;
 import javafx.scene.control.TextField;
@@ -21,6 +22,7 @@ import javafx.stage.Stage;
 import org.evojoint.gui.setup.SetupViewModel;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
 import org.evojoint.gui.workspace.Workspace;
@@ -237,6 +239,24 @@ class SetupPaneTest {
                 .contains("default 1000");
         assertThat(robot.lookup("#evolution-generations-default").queryAs(Label.class).getText())
                 .isEqualTo("default 50");
+    }
+
+    @Test
+    void theTargetHemisphereIsAChoiceLikeTheTargetAndReachesTheConfiguration(FxRobot robot) {
+        @SuppressWarnings("unchecked")
+        ComboBox<TargetHemisphere> sheet = robot.lookup("#dataset-targetHemisphere").queryAs(ComboBox.class);
+        assertThat(sheet.getItems()).containsExactly(TargetHemisphere.INPUT, TargetHemisphere.CANONICAL);
+        assertThat(sheet.getValue()).isEqualTo(TargetHemisphere.INPUT);
+        assertThat(sheet.getTooltip().getText()).startsWith("dataset.targetHemisphere: which of the two quaternions")
+                .contains("default \"input\"");
+        assertThat(robot.lookup("#dataset-targetHemisphere-default").queryAs(Label.class).getText())
+                .isEqualTo("default \"input\"");
+        robot.clickOn(sheet);
+        robot.clickOn("canonical");
+        assertThat(model.dataset().targetHemisphereProperty().get()).isEqualTo(TargetHemisphere.CANONICAL);
+        assertThat(model.config().orElseThrow().dataset().targetHemisphere()).isEqualTo(TargetHemisphere.CANONICAL);
+        robot.interact(() -> model.resetDataset());
+        assertThat(sheet.getValue()).isEqualTo(TargetHemisphere.INPUT);
     }
 
     /** The repository's samples/, found upwards from the working directory. */
