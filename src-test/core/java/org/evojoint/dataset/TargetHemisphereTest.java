@@ -111,6 +111,30 @@ class TargetHemisphereTest {
         }
     }
 
+    /**
+     * Fed the swings, a network sees only {@code w >= 0}, and on a cone about the limb the swings' corrected
+     * orientations have {@code w > 0}: the paper sampler's ambiguous datasets give the same training patterns on
+     * both sheets (docs/paper-datasets.md, fact (e)).
+     */
+    @Test
+    void inSwingModeThePaperSamplersSheetsTrainAlike() {
+        Joint cone = Fixtures.cone(Vec3.Y, 150);
+        for (TargetKind kind : TargetKind.values()) {
+            PatternSet in = DatasetGenerator.generate(cone, spec(new SamplerSpec.Paper(2), HemisphereMode.AS_SAMPLED,
+                    kind, TargetHemisphere.INPUT)).train();
+            PatternSet can = DatasetGenerator.generate(cone, spec(new SamplerSpec.Paper(2), HemisphereMode.AS_SAMPLED,
+                    kind, TargetHemisphere.CANONICAL)).train();
+            assertThat(can).isNotEqualTo(in);
+            PatternSet fedIn = InputMode.SWING.trainingSet(in, kind, TargetHemisphere.INPUT, Vec3.Y);
+            PatternSet fedCan = InputMode.SWING.trainingSet(can, kind, TargetHemisphere.CANONICAL, Vec3.Y);
+            assertThat(fedCan.inputs()).isDeepEqualTo(fedIn.inputs());
+            for (int i = 0; i < in.size(); i++) {
+                assertThat(fedCan.target(i).toArray()).containsExactly(fedIn.target(i).toArray(),
+                        org.assertj.core.api.Assertions.within(1e-15));
+            }
+        }
+    }
+
     /** Targets that stand for orientations with {@code w > 0} on inputs with {@code w > 0} are one on both sheets. */
     @Test
     void whereBothSheetsAgreeTheDatasetsAreEqual() {
