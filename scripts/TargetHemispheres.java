@@ -83,8 +83,8 @@ public final class TargetHemispheres {
                 across.add(jump4);
             }
         }
-        System.out.printf(Locale.ROOT, "| %.0f° | %s | %s | %.1f %% | %.1f %% | %.1f %% | %.3f | %.3f | %d | %d | %s | %s"
-                        + " | %.3f | %.3f | %d |%n", r, kind.label(), h.label(), 100.0 * inNeg / n, 100.0 * tNeg / n,
+        System.out.printf(Locale.ROOT, "| %.0f° | %s | %s | %.1f %% | %.1f %% | %.1f %% | %.3f | %.3f | %d | %d"
+                        + " | %s | %s | %.3f | %.3f | %d |%n", r, kind.label(), h.label(), 100.0 * inNeg / n, 100.0 * tNeg / n,
                 100.0 * cNeg / n, d4.max, d4.mean(), d4.overOne, across.count,
                 across.count == 0 ? "-" : String.format(Locale.ROOT, "%.3f", across.max),
                 across.count == 0 ? "-" : String.format(Locale.ROOT, "%.3f", across.mean()), rot.max, rot.mean(),

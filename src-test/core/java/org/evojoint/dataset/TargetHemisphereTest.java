@@ -93,8 +93,8 @@ class TargetHemisphereTest {
     void swingModeTargetsAreTheCanonicalSheetsOfTheSwings() {
         Vec3 a = Vec3.Y;
         for (TargetKind kind : TargetKind.values()) {
-            PatternSet set = DatasetGenerator.generate(SQUARE, spec(new SamplerSpec.Uniform(), HemisphereMode.AS_SAMPLED,
-                    kind, TargetHemisphere.CANONICAL)).train();
+            PatternSet set = DatasetGenerator.generate(SQUARE, spec(new SamplerSpec.Uniform(),
+                    HemisphereMode.AS_SAMPLED, kind, TargetHemisphere.CANONICAL)).train();
             PatternSet fed = InputMode.SWING.trainingSet(set, kind, TargetHemisphere.CANONICAL, a);
             PatternSet today = InputMode.SWING.trainingSet(set, kind, TargetHemisphere.INPUT, a);
             assertThat(InputMode.QUATERNION.trainingSet(set, kind, TargetHemisphere.CANONICAL, a)).isSameAs(set);

@@ -16,7 +16,9 @@ import org.evojoint.io.TextInput;
  * The dataset file format: one CSV with every split, header
  * {@code split,in_w,in_x,in_y,in_z,out_w,out_x,out_y,out_z,valid}. {@code split} is {@code train},
  * {@code validation} or {@code test}; {@code valid} is 1 or 0; numbers are written with
- * {@code Double.toString}, which reads back to the same bits.
+ * {@code Double.toString}, which reads back to the same bits. The file does not name the target kind or its
+ * hemisphere; both are recognised from the patterns ({@link PatternSet#inferTarget()},
+ * {@link PatternSet#inferTargetHemisphere(TargetKind)}), and the configuration that made it records them.
  */
 public final class DatasetCsv {
 

@@ -85,7 +85,10 @@ public final class Metrics {
         return evaluate(data, net.forward(in, data.size()), target, hemisphere, mode, limbAxis, thresholdDeg);
     }
 
-    /** {@link #evaluateSplits(Network, Dataset, TargetKind, TargetHemisphere, InputMode, Vec3, double)} on the input's hemisphere. */
+    /**
+     * {@link #evaluateSplits(Network, Dataset, TargetKind, TargetHemisphere, InputMode, Vec3, double)} with targets
+     * on the input's hemisphere.
+     */
     public static Map<Split, ErrorReport> evaluateSplits(Network net, Dataset data, TargetKind target,
                                                          InputMode mode, Vec3 limbAxis, double thresholdDeg) {
         return evaluateSplits(net, data, target, TargetHemisphere.INPUT, mode, limbAxis, thresholdDeg);
