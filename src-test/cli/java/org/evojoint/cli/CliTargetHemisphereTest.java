@@ -70,6 +70,12 @@ class CliTargetHemisphereTest {
         assertThat(eval.exitCode()).as(eval.err()).isEqualTo(ExitCodes.OK);
         assertThat(eval.out()).contains("target corrected on the canonical hemisphere, input mode quaternion");
 
+        // an orientation on the other side is corrected onto the net's sheet
+        CliRun correct = CliRun.of("correct", run.resolve("best-net.json"), "-0.5", "0.5", "0.5", "0.5");
+        assertThat(correct.exitCode()).as(correct.err()).isEqualTo(ExitCodes.OK);
+        assertThat(correct.out()).contains("target corrected on the canonical hemisphere, input mode quaternion")
+                .containsPattern("(?m)^  corrected, network\\s+\\(\\+");
+
         assertThat(CliRun.of("dataset", config("i", ""), "--out", other).exitCode()).isEqualTo(ExitCodes.OK);
         CliRun mismatch = CliRun.of("eval", run.resolve("best-net.json"), "--data", other);
         assertThat(mismatch.exitCode()).isEqualTo(ExitCodes.BAD_INPUT);

@@ -21,8 +21,9 @@ final class CorrectReport {
 
     static void print(PrintWriter w, String title, NetFile nf, CorrectionComparison c, Quaternion given) {
         Correction e = c.exact();
-        w.printf(Locale.ROOT, "%s%n  target %s, input mode %s, limb %s, %s%n", title, c.target().label(),
-                c.inputMode().label(), nf.limbAxis(), nf.joint().constraint());
+        w.printf(Locale.ROOT, "%s%n  target %s%s, input mode %s, limb %s, %s%n", title, c.target().label(),
+                DatasetCommand.hemisphereNote(nf.targetHemisphere()), c.inputMode().label(), nf.limbAxis(),
+                nf.joint().constraint());
         // one quaternion per line: side by side they would not fit a terminal
         w.printf(Locale.ROOT, "  %-22s %s%s%n", "input (w, x, y, z)", q(c.input()),
                 c.input().equals(given) ? "" : " (normalised)");
