@@ -60,7 +60,7 @@ public final class DatasetGenerator {
         }
         Joint.Corrector corrector = joint.newCorrector();
         PatternSet.Builder out = new PatternSet.Builder(size);
-        double[] q = new double[4], k = new double[4], target = new double[4];
+        double[] q = new double[4], k = new double[4], target = new double[4], corrected = new double[4];
         int haveValid = 0, haveInvalid = 0, excluded = 0;
         long draws = 0, drawnValid = 0, drawnInvalid = 0;
         long budget = Math.max(MIN_BUDGET, DRAWS_PER_PATTERN * size);
@@ -97,12 +97,7 @@ public final class DatasetGenerator {
                 default:
                     break;
             }
-            if (spec.target() == TargetKind.CORRECTION) {
-                System.arraycopy(k, 0, target, 0, 4); // k depends on the rotation only, not on q's sign
-            } else {
-                // <k q, q> = k.w >= 0: the product is already on the input's side of the hypersphere
-                QuaternionArrays.multiply(k, 0, q, 0, target, 0);
-            }
+            target(spec, q, k, corrected, target);
             out.add(q, target, valid);
             if (valid) {
                 haveValid++;
@@ -112,6 +107,23 @@ public final class DatasetGenerator {
         }
         excludedOut[0] = excluded;
         return out.build();
+    }
+
+    /**
+     * The target of the chosen input {@code q} with correction {@code k} into {@code target}. On the input's
+     * hemisphere: {@code k}, or {@code k q} (already there: {@code <k q, q> = k.w >= 0}). On the canonical one the
+     * same times the sign that gives {@code k q} a non-negative {@code w}, applied by negation: exact, so a valid
+     * input's correction is exactly {@code +-1}, and where the sign is 1 the target is the input sheet's, bit for
+     * bit. {@code corrected} is scratch space.
+     */
+    static void target(DatasetSpec spec, double[] q, double[] k, double[] corrected, double[] target) {
+        boolean correction = spec.target() == TargetKind.CORRECTION;
+        QuaternionArrays.multiply(k, 0, q, 0, corrected, 0);
+        double sign = spec.targetHemisphere().sign(corrected, 0);
+        for (int c = 0; c < 4; c++) {
+            // k depends on the rotation only, not on q's sign; k q is on the input's side
+            target[c] = sign * (correction ? k[c] : corrected[c]);
+        }
     }
 
     /**
