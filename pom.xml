@@ -37,6 +37,9 @@
     <javafx.version>21.0.12</javafx.version>
     <testfx.version>4.0.18</testfx.version>
     <monocle.version>17.0.10</monocle.version>
+    <!-- the report's plots: charts drawn headless to PNG, and to SVG through JFreeSVG's Graphics2D -->
+    <jfreechart.version>1.5.6</jfreechart.version>
+    <jfreesvg.version>5.0.6</jfreesvg.version>
   </properties>
 
   <dependencyManagement>
@@ -85,6 +88,16 @@
         <groupId>com.fasterxml.jackson.core</groupId>
         <artifactId>jackson-databind</artifactId>
         <version>${jackson.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.jfree</groupId>
+        <artifactId>jfreechart</artifactId>
+        <version>${jfreechart.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.jfree</groupId>
+        <artifactId>org.jfree.svg</artifactId>
+        <version>${jfreesvg.version}</version>
       </dependency>
       <dependency>
         <groupId>info.picocli</groupId>

@@ -22,6 +22,15 @@
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>
+    <!-- evojoint report: the plots, drawn headless (PNG) and as SVG -->
+    <dependency>
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.jfree</groupId>
+      <artifactId>org.jfree.svg</artifactId>
+    </dependency>
     <!-- the layering rules (src-test/.../architecture) -->
     <dependency>
       <groupId>com.tngtech.archunit</groupId>

@@ -1,0 +1,63 @@
+package org.evojoint.report;
+
+import java.nio.file.Path;
+
+import com.fasterxml.jackson.databind.JsonNode;
+
+import org.evojoint.io.InputFileException;
+
+/**
+ * What the report takes from a complete cell's {@code summary.json}: the best network's size and its figures on
+ * the test split (docs/evolution.md lists the keys). Immutable.
+ *
+ * @param generations        generations run
+ * @param hidden             the best network's hidden nodes
+ * @param links              its links
+ * @param epochs             the epochs it trained
+ * @param epochBudget        the epochs its genome allowed
+ * @param testMse            test MSE
+ * @param testEndpoint       test mean endpoint ("Pythagorean") error, output normalised
+ * @param testDistance4d     test mean 4-D quaternion distance, output normalised
+ * @param testEndpointRaw    the endpoint error with the output as it is
+ * @param testDistance4dRaw  the 4-D distance with the output as it is
+ * @param testAccuracy       the test split's validity accuracy
+ * @param evolutionSeed      the seed recorded
+ * @param datasetSeed        the dataset seed recorded
+ */
+public record CellSummary(int generations, int hidden, int links, int epochs, int epochBudget, double testMse,
+                          double testEndpoint, double testDistance4d, double testEndpointRaw,
+                          double testDistance4dRaw, double testAccuracy, long evolutionSeed, long datasetSeed) {
+
+    /** Reads the figures from the parsed {@code summary.json} of {@code file}; a missing figure is refused. */
+    static CellSummary of(JsonNode s, Path file) {
+        JsonNode net = s.path("network"), test = s.path("metrics").path("test");
+        return new CellSummary(integer(s, "generations", file), integer(net, "network.hidden", file),
+                integer(net, "network.links", file), integer(net, "network.epochs", file),
+                integer(net, "network.epochBudget", file), number(test, "metrics.test.mse", file),
+                number(test, "metrics.test.meanPythagorean", file), number(test, "metrics.test.meanDistance4d", file),
+                number(test, "metrics.test.meanPythagoreanRaw", file),
+                number(test, "metrics.test.meanDistance4dRaw", file),
+                number(test.path("confusion"), "metrics.test.confusion.accuracy", file),
+                longValue(s, "evolutionSeed", file), longValue(s, "datasetSeed", file));
+    }
+
+    private static JsonNode field(JsonNode o, String key, Path file) {
+        JsonNode v = o.get(key.substring(key.lastIndexOf('.') + 1));
+        if (v == null || !v.isNumber()) {
+            throw new InputFileException(file, key + ": " + (v == null ? "missing" : "must be a number, got " + v));
+        }
+        return v;
+    }
+
+    private static double number(JsonNode o, String key, Path file) {
+        return field(o, key, file).asDouble();
+    }
+
+    private static int integer(JsonNode o, String key, Path file) {
+        return field(o, key, file).asInt();
+    }
+
+    private static long longValue(JsonNode o, String key, Path file) {
+        return field(o, key, file).asLong();
+    }
+}

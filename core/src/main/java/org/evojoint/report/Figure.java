@@ -1,0 +1,159 @@
+package org.evojoint.report;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * A plot of the report, independent of any plotting toolkit: what is on each axis, the series of points (each
+ * point with an optional error bar and label), an optional second y axis, and vertical markers. A renderer draws
+ * it; {@link #toCsv()} is its data, one row per point. Immutable.
+ *
+ * @param id      the file name stem ({@code fig3}): letters, digits and '-'
+ * @param title   a one-line title
+ * @param caption what is plotted, the PCA convention, what the error bars are, what is the paper's and what is
+ *                evojoint's (Markdown)
+ * @param x       the x axis
+ * @param y       the (left) y axis
+ * @param y2      the right y axis, or null for none
+ * @param series  the series, in drawing order
+ * @param markers vertical lines at given x values
+ */
+public record Figure(String id, String title, String caption, Axis x, Axis y, Axis y2, List<Series> series,
+                     List<Marker> markers) {
+
+    public Figure {
+        checkId(id);
+        series = List.copyOf(series);
+        markers = List.copyOf(markers);
+        for (Series s : series) {
+            if (s.secondAxis() && y2 == null) {
+                throw new IllegalArgumentException("figure " + id + ": series " + s.name()
+                        + " is on a second y axis the figure does not have");
+            }
+        }
+    }
+
+    static void checkId(String id) {
+        if (id == null || !id.matches("[A-Za-z0-9][A-Za-z0-9-]*")) {
+            throw new IllegalArgumentException("a report file id must be letters, digits and '-', got " + id);
+        }
+    }
+
+    /** An axis: its label and whether it is logarithmic. */
+    public record Axis(String label, boolean log) {
+        public static Axis linear(String label) {
+            return new Axis(label, false);
+        }
+
+        public static Axis log(String label) {
+            return new Axis(label, true);
+        }
+    }
+
+    /** How a series is drawn. */
+    public enum Style {
+        /** Points joined by lines, in the given order. */
+        LINE,
+        /** Points alone. */
+        SCATTER
+    }
+
+    /**
+     * A series: a name for the legend, which y axis it uses, how it is drawn, and its points.
+     *
+     * @param name       the legend entry
+     * @param secondAxis whether it is plotted against the right y axis
+     * @param style      lines or points
+     * @param points     the points
+     */
+    public record Series(String name, boolean secondAxis, Style style, List<Point> points) {
+        public Series {
+            points = List.copyOf(points);
+        }
+
+        /** Whether any point has an error bar. */
+        public boolean hasErrors() {
+            return points.stream().anyMatch(p -> !Double.isNaN(p.yError()));
+        }
+    }
+
+    /**
+     * A point: {@code yError} is the half-length of its error bar (NaN for none), {@code label} text drawn beside
+     * it (empty for none).
+     */
+    public record Point(double x, double y, double yError, String label) {
+        public Point {
+            label = label == null ? "" : label;
+        }
+
+        public static Point of(double x, double y) {
+            return new Point(x, y, Double.NaN, "");
+        }
+    }
+
+    /** A vertical line at {@code x}, labelled. */
+    public record Marker(double x, String label) {
+    }
+
+    /** The number of series drawn on either axis. */
+    public int seriesCount() {
+        return series.size();
+    }
+
+    /**
+     * The plotted data as CSV: {@code series,axis,x,y,y_error,label}, one row per point in series order, numbers
+     * written exactly; {@code axis} is {@code y} or {@code y2}. Markers follow as rows of series {@code marker}.
+     */
+    public String toCsv() {
+        StringBuilder sb = new StringBuilder("series,axis,x,y,y_error,label\n");
+        for (Series s : series) {
+            for (Point p : s.points()) {
+                sb.append(Table.csvField(s.name())).append(',').append(s.secondAxis() ? "y2" : "y").append(',')
+                        .append(num(p.x())).append(',').append(num(p.y())).append(',').append(num(p.yError()))
+                        .append(',').append(Table.csvField(p.label())).append('\n');
+            }
+        }
+        for (Marker m : markers) {
+            sb.append("marker,x,").append(num(m.x())).append(",,,").append(Table.csvField(m.label())).append('\n');
+        }
+        return sb.toString();
+    }
+
+    private static String num(double v) {
+        return Double.isNaN(v) ? "" : Double.toString(v);
+    }
+
+    /** A builder of series, for the report's figure makers. */
+    static final class SeriesBuilder {
+        private final String name;
+        private final boolean second;
+        private final Style style;
+        private final List<Point> points = new ArrayList<>();
+
+        SeriesBuilder(String name, boolean second, Style style) {
+            this.name = name;
+            this.second = second;
+            this.style = style;
+        }
+
+        SeriesBuilder add(double x, Stats y, String label) {
+            points.add(new Point(x, y.mean(), y.n() > 1 ? y.sd() : Double.NaN, label));
+            return this;
+        }
+
+        SeriesBuilder add(Point p) {
+            points.add(p);
+            return this;
+        }
+
+        Series build() {
+            return new Series(name, second, style, points);
+        }
+    }
+
+    /** {@code 20°}: a radius as point labels show it. */
+    static String degrees(double v) {
+        return (v == Math.rint(v) ? Long.toString((long) v) : String.format(Locale.ROOT, "%.1f", v)) + "°";
+    }
+}

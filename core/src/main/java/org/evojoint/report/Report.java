@@ -1,0 +1,62 @@
+package org.evojoint.report;
+
+import java.util.List;
+
+/**
+ * A sweep's report, independent of how it is written: a title, an introduction, its tables and its figures.
+ * {@link #index} is the Markdown page that shows every table and links every figure. Immutable.
+ *
+ * @param title         the page title
+ * @param introduction  Markdown paragraphs: the sweep, how many cells are complete, what is whose
+ * @param completeCells the cells reported on
+ * @param totalCells    the cells of the sweep
+ * @param tables        the tables, in page order
+ * @param figures       the figures, in page order
+ */
+public record Report(String title, String introduction, int completeCells, int totalCells, List<Table> tables,
+                     List<Figure> figures) {
+
+    public Report {
+        tables = List.copyOf(tables);
+        figures = List.copyOf(figures);
+    }
+
+    /**
+     * {@code index.md}: every table in Markdown with a link to its CSV file, every figure shown (as the first of
+     * {@code imageFormats}, which names at least one of {@code png}, {@code svg}) with its caption and links to
+     * its image files and its data CSV.
+     */
+    public String index(List<String> imageFormats) {
+        if (imageFormats.isEmpty()) {
+            throw new IllegalArgumentException("the index needs an image format to show figures in");
+        }
+        StringBuilder sb = new StringBuilder("# ").append(title).append("\n\n").append(introduction.strip())
+                .append("\n\n");
+        if (!tables.isEmpty()) {
+            sb.append("## Tables\n\n");
+            for (Table t : tables) {
+                sb.append("### ").append(t.title()).append("\n\n");
+                if (!t.note().isBlank()) {
+                    sb.append(t.note().strip()).append("\n\n");
+                }
+                sb.append(t.toMarkdown()).append('\n').append("Data: [").append(t.id()).append(".csv](")
+                        .append(t.id()).append(".csv)\n\n");
+            }
+        }
+        if (!figures.isEmpty()) {
+            sb.append("## Figures\n\n");
+            for (Figure f : figures) {
+                sb.append("### ").append(f.title()).append("\n\n");
+                sb.append("![").append(f.title().replace("]", "\\]")).append("](").append(f.id()).append('.')
+                        .append(imageFormats.get(0)).append(")\n\n");
+                sb.append(f.caption().strip()).append("\n\nFiles:");
+                for (String fmt : imageFormats) {
+                    sb.append(" [").append(fmt.toUpperCase(java.util.Locale.ROOT)).append("](").append(f.id())
+                            .append('.').append(fmt).append(")");
+                }
+                sb.append(" [data (CSV)](").append(f.id()).append(".csv)\n\n");
+            }
+        }
+        return sb.toString().stripTrailing() + "\n";
+    }
+}

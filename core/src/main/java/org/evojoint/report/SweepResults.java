@@ -1,0 +1,182 @@
+package org.evojoint.report;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import com.fasterxml.jackson.databind.JsonNode;
+
+import org.evojoint.config.ConfigReader;
+import org.evojoint.config.RunConfig;
+import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.io.InputFileException;
+import org.evojoint.io.InvalidValueException;
+import org.evojoint.io.Json;
+
+/**
+ * The complete cells of a sweep directory (docs/sweeps.md), read from {@code sweep.json}, {@code cells.json} and
+ * each cell's {@code config.json} and {@code summary.json}: all a report needs, so that it works on a reduced copy
+ * holding only those files (and {@code best-net.json}, {@code generations.csv}, {@code cells.csv}). The varied
+ * values are read as JSON, whatever the keys, and labelled by their compact JSON text.
+ *
+ * <p>A cell is complete when its {@code best-net.json} and its {@code summary.json} are there and the summary
+ * records the cell's seeds (those of {@code cells.json}) and every generation of its configuration, the rule of
+ * {@link org.evojoint.sweep.SweepIndex}, checked on disk rather than taken from the index so that a sweep still
+ * running reports every cell finished so far. A {@code summary.json} that exists but does not read is refused:
+ * its files are written atomically, so it is damaged, not half-written. Immutable.
+ *
+ * @param dir         the sweep directory
+ * @param name        the sweep's name ({@code sweep.json})
+ * @param description its description
+ * @param keys        the varied keys, in the sweep's order
+ * @param repeats     repeats per combination
+ * @param totalCells  cells of the sweep, complete or not
+ * @param cells       the complete cells, in the sweep's order
+ */
+public record SweepResults(Path dir, String name, String description, List<String> keys, int repeats,
+                           int totalCells, List<CellResult> cells) {
+
+    public static final String SWEEP_FILE = "sweep.json";
+    public static final String INDEX_FILE = "cells.json";
+
+    public SweepResults {
+        keys = List.copyOf(keys);
+        cells = List.copyOf(cells);
+    }
+
+    /** Reads the sweep directory {@code dir}; refuses (one-line {@link InputFileException}) what is no sweep. */
+    public static SweepResults read(Path dir) {
+        if (!Files.exists(dir)) {
+            throw new InputFileException(dir, "does not exist");
+        }
+        if (!Files.isDirectory(dir)) {
+            throw new InputFileException(dir, "is not a directory; give a sweep directory");
+        }
+        for (String f : List.of(SWEEP_FILE, INDEX_FILE)) {
+            if (!Files.isRegularFile(dir.resolve(f))) {
+                throw new InputFileException(dir, "is not a sweep directory (it has no " + f + ")");
+            }
+        }
+        JsonNode sweep = Json.readTree(dir.resolve(SWEEP_FILE));
+        Path indexFile = dir.resolve(INDEX_FILE);
+        JsonNode index = Json.readTree(indexFile);
+        List<String> keys = new ArrayList<>();
+        for (JsonNode k : array(index, "keys", indexFile)) {
+            keys.add(text(k, "keys[]", indexFile));
+        }
+        List<JsonNode> entries = array(index, "cells", indexFile);
+        List<CellResult> complete = new ArrayList<>();
+        for (int i = 0; i < entries.size(); i++) {
+            CellResult c = cell(dir, entries.get(i), i, keys, indexFile);
+            if (c != null) {
+                complete.add(c);
+            }
+        }
+        return new SweepResults(dir, sweep.path("name").asText(""), sweep.path("description").asText(""), keys,
+                index.path("repeats").asInt(1), entries.size(), complete);
+    }
+
+    /** Whether the sweep varies {@code key}. */
+    public boolean varies(String key) {
+        return keys.contains(key);
+    }
+
+    /** The complete cells grouped by combination, in the sweep's order. */
+    public List<Combination> combinations() {
+        Map<Integer, List<CellResult>> by = new LinkedHashMap<>();
+        for (CellResult c : cells) {
+            by.computeIfAbsent(c.combination(), k -> new ArrayList<>()).add(c);
+        }
+        List<Combination> out = new ArrayList<>();
+        by.forEach((k, v) -> out.add(new Combination(k, v)));
+        return out;
+    }
+
+    /** The complete cells of the index entry {@code e}, or null when it is not complete. */
+    private static CellResult cell(Path dir, JsonNode e, int i, List<String> keys, Path indexFile) {
+        String where = "cells[" + i + "].";
+        String id = text(e.get("id"), where + "id", indexFile);
+        String rel = text(e.get("dir"), where + "dir", indexFile);
+        JsonNode values = e.path("values");
+        List<JsonNode> vs = new ArrayList<>();
+        for (String k : keys) {
+            JsonNode v = values.get(k);
+            if (v == null) {
+                throw new InputFileException(indexFile, where + "values: has no value for " + k);
+            }
+            vs.add(v);
+        }
+        long dataSeed = e.path("datasetSeed").asLong(), evoSeed = e.path("evolutionSeed").asLong();
+        Path run = dir.resolve(rel);
+        Path summaryFile = run.resolve(EvolutionRun.SUMMARY), configFile = run.resolve(EvolutionRun.CONFIG);
+        if (!Files.isRegularFile(summaryFile) || !Files.isRegularFile(run.resolve(EvolutionRun.BEST_NET))
+                || !Files.isRegularFile(configFile)) {
+            return null;
+        }
+        CellSummary summary = CellSummary.of(Json.readTree(summaryFile), summaryFile);
+        RunConfig config;
+        try {
+            config = ConfigReader.read(configFile);
+        } catch (InvalidValueException ex) {
+            throw new InputFileException(configFile, ex.getMessage());
+        }
+        if (summary.evolutionSeed() != evoSeed || summary.datasetSeed() != dataSeed
+                || summary.generations() != config.evolution().generations()) {
+            return null; // the summary of an earlier run of this directory: the cell is being run again
+        }
+        return new CellResult(id, e.path("index").asInt(i), e.path("combination").asInt(), e.path("repeat").asInt(),
+                vs, dataSeed, evoSeed, run, config, summary);
+    }
+
+    private static List<JsonNode> array(JsonNode o, String key, Path file) {
+        JsonNode a = o.get(key);
+        if (a == null || !a.isArray()) {
+            throw new InputFileException(file, key + ": " + (a == null ? "missing" : "must be an array"));
+        }
+        List<JsonNode> out = new ArrayList<>();
+        a.forEach(out::add);
+        return out;
+    }
+
+    private static String text(JsonNode v, String key, Path file) {
+        if (v == null || !v.isTextual()) {
+            throw new InputFileException(file, key + ": " + (v == null ? "missing" : "must be a string"));
+        }
+        return v.asText();
+    }
+
+    /**
+     * The complete cells of one combination of values, in repeat order. Immutable.
+     *
+     * @param index the 0-based combination
+     * @param cells its complete cells (at least one)
+     */
+    public record Combination(int index, List<CellResult> cells) {
+        public Combination {
+            cells = List.copyOf(cells);
+            if (cells.isEmpty()) {
+                throw new IllegalArgumentException("a combination needs a cell");
+            }
+        }
+
+        /** The first complete cell: its values are the combination's. */
+        public CellResult first() {
+            return cells.get(0);
+        }
+
+        /** {@code constraint.radiusDeg=20, limb.axis="X"}, or {@code base} for a sweep that varies nothing. */
+        public String label(List<String> keys) {
+            if (keys.isEmpty()) {
+                return "base";
+            }
+            StringBuilder sb = new StringBuilder();
+            for (int k = 0; k < keys.size(); k++) {
+                sb.append(k == 0 ? "" : ", ").append(keys.get(k)).append('=').append(first().label(k));
+            }
+            return sb.toString();
+        }
+    }
+}
