@@ -9,7 +9,7 @@ import picocli.CommandLine.Command;
         versionProvider = VersionProvider.class,
         description = "Joint constraints learned by evolved-topology neural networks (GMLPs) in quaternion space.",
         subcommands = {DatasetCommand.class, PcaCommand.class, EvolveCommand.class, ResumeCommand.class,
-            SweepCommand.class, MergeCommand.class, TrainCommand.class, EvalCommand.class, CorrectCommand.class,
+            SweepCommand.class, MergeCommand.class, ReportCommand.class, TrainCommand.class, EvalCommand.class, CorrectCommand.class,
             BenchCommand.class,
             CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",

@@ -61,7 +61,7 @@ public final class ReportBuilder {
             }
         }
         figures.addAll(PositionFigures.of(sweep, combos.subList(0, Math.min(fig5Combinations, combos.size())), data));
-        return new Report("Report: sweep " + (sweep.name().isEmpty() ? sweep.dir().getFileName() : sweep.name()),
+        return new Report("Report: sweep " + (sweep.name().isEmpty() ? "(unnamed)" : sweep.name()),
                 introduction(sweep, combos), sweep.cells().size(), sweep.totalCells(), tables, figures);
     }
 

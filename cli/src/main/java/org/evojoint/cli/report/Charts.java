@@ -1,0 +1,162 @@
+package org.evojoint.cli.report;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Paint;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Rectangle2D;
+import java.text.DecimalFormat;
+import java.text.DecimalFormatSymbols;
+import java.util.List;
+import java.util.Locale;
+
+import org.evojoint.report.Figure;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.LogAxis;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.ValueAxis;
+import org.jfree.chart.labels.XYItemLabelGenerator;
+import org.jfree.chart.plot.ValueMarker;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.chart.ui.RectangleAnchor;
+import org.jfree.chart.ui.TextAnchor;
+import org.jfree.data.xy.YIntervalSeries;
+import org.jfree.data.xy.YIntervalSeriesCollection;
+
+/**
+ * Turns a report {@link Figure} into a JFreeChart chart: an XY plot, the x axis and one or two y axes (linear or
+ * logarithmic), each axis's series in one dataset drawn by an error-bar renderer (lines and points, or points
+ * only), point labels, and vertical markers. Colours come from one fixed palette in series order, so that the same
+ * figure always draws the same picture, and a series keeps its colour whichever axis it is on.
+ *
+ * <p>On a logarithmic axis an error bar whose lower end would reach zero or below (a standard deviation larger than
+ * the mean) is drawn down to a tenth of the mean; the data CSV keeps the true deviation.
+ */
+final class Charts {
+
+    /** Tableau's ten colours: distinct in print and for the common colour-vision deficiencies. */
+    private static final Color[] PALETTE = {new Color(0x4E79A7), new Color(0xF28E2B), new Color(0xE15759),
+        new Color(0x76B7B2), new Color(0x59A14F), new Color(0xEDC948), new Color(0xB07AA1), new Color(0xFF9DA7),
+        new Color(0x9C755F), new Color(0xBAB0AC)};
+    private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 12);
+
+    private Charts() {
+    }
+
+    static JFreeChart chart(Figure f) {
+        XYPlot plot = new XYPlot();
+        plot.setDomainAxis(axis(f.x()));
+        plot.setRangeAxis(0, axis(f.y()));
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setDomainGridlinePaint(new Color(0xDDDDDD));
+        plot.setRangeGridlinePaint(new Color(0xDDDDDD));
+        add(plot, 0, f, false);
+        if (f.y2() != null) {
+            plot.setRangeAxis(1, axis(f.y2()));
+            add(plot, 1, f, true);
+        }
+        for (Figure.Marker m : f.markers()) {
+            ValueMarker vm = new ValueMarker(m.x(), Color.DARK_GRAY, new BasicStroke(1.2f, BasicStroke.CAP_BUTT,
+                    BasicStroke.JOIN_MITER, 10, new float[] {6, 4}, 0));
+            vm.setLabel(m.label());
+            vm.setLabelFont(FONT);
+            vm.setLabelAnchor(RectangleAnchor.TOP_RIGHT);
+            vm.setLabelTextAnchor(TextAnchor.TOP_LEFT);
+            plot.addDomainMarker(vm);
+        }
+        JFreeChart chart = new JFreeChart(f.title(), new Font(Font.SANS_SERIF, Font.BOLD, 14), plot, true);
+        chart.setBackgroundPaint(Color.WHITE);
+        chart.getLegend().setItemFont(FONT);
+        chart.setAntiAlias(true);
+        chart.setTextAntiAlias(true);
+        return chart;
+    }
+
+    private static ValueAxis axis(Figure.Axis a) {
+        ValueAxis axis;
+        if (a.log()) {
+            LogAxis log = new LogAxis(a.label());
+            log.setSmallestValue(1e-12);
+            // ticks as 2.51E-4 rather than powers with fractional exponents; Locale.ROOT, whatever the machine's
+            log.setNumberFormatOverride(new DecimalFormat("0.00E0", DecimalFormatSymbols.getInstance(Locale.ROOT)));
+            axis = log;
+        } else {
+            NumberAxis n = new NumberAxis(a.label());
+            n.setAutoRangeIncludesZero(false);
+            n.setAutoRangeStickyZero(false); // a margin below a zero minimum too, so that points at 0 are not cut in half
+            n.setStandardTickUnits(NumberAxis.createStandardTickUnits(Locale.ROOT));
+            axis = n;
+        }
+        axis.setLabelFont(FONT);
+        return axis;
+    }
+
+    /** The series of {@code f} on axis {@code index} ({@code second}: the right axis) as one dataset and renderer. */
+    private static void add(XYPlot plot, int index, Figure f, boolean second) {
+        YIntervalSeriesCollection data = new YIntervalSeriesCollection();
+        XYErrorRenderer r = new XYErrorRenderer();
+        r.setDrawXError(false);
+        r.setCapLength(6);
+        boolean log = (second ? f.y2() : f.y()).log();
+        List<Figure.Series> all = f.series();
+        int k = 0;
+        for (int s = 0; s < all.size(); s++) {
+            Figure.Series series = all.get(s);
+            if (series.secondAxis() != second) {
+                continue;
+            }
+            // the name is the key; the legend shows it, so the same name on both axes is kept apart by its index
+            YIntervalSeries ys = new YIntervalSeries(s + ": " + series.name(), false, true);
+            for (Figure.Point p : series.points()) {
+                double e = Double.isNaN(p.yError()) ? 0 : p.yError();
+                double lo = p.y() - e;
+                if (log && lo <= 0) {
+                    lo = p.y() / 10;
+                }
+                ys.add(p.x(), p.y(), lo, p.y() + e);
+            }
+            data.addSeries(ys);
+            Paint colour = PALETTE[s % PALETTE.length];
+            boolean scatter = series.style() == Figure.Style.SCATTER;
+            r.setSeriesPaint(k, colour);
+            r.setSeriesLinesVisible(k, !scatter);
+            r.setSeriesShapesVisible(k, true);
+            r.setSeriesShape(k, shape(scatter ? 2.5 : 3.5));
+            r.setSeriesStroke(k, new BasicStroke(second ? 1.5f : 2f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND,
+                    10, second ? new float[] {5, 3} : null, 0));
+            boolean labels = series.points().stream().anyMatch(p -> !p.label().isEmpty());
+            r.setSeriesItemLabelsVisible(k, labels);
+            k++;
+        }
+        r.setDefaultItemLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
+        r.setDefaultItemLabelGenerator(labels(f));
+        r.setLegendItemLabelGenerator((dataset, series) -> {
+            String key = dataset.getSeriesKey(series).toString();
+            return key.substring(key.indexOf(": ") + 2);
+        });
+        plot.setDataset(index, data);
+        plot.setRenderer(index, r);
+        plot.mapDatasetToRangeAxis(index, index);
+    }
+
+    private static Shape shape(double radius) {
+        return new Ellipse2D.Double(-radius, -radius, 2 * radius, 2 * radius);
+    }
+
+    /** Each point's own label, by the figure's series index that the series key starts with. */
+    private static XYItemLabelGenerator labels(Figure f) {
+        return (dataset, series, item) -> {
+            String key = dataset.getSeriesKey(series).toString();
+            int s = Integer.parseInt(key.substring(0, key.indexOf(':')));
+            return f.series().get(s).points().get(item).label();
+        };
+    }
+
+    /** The drawing area, in pixels, of every chart. */
+    static Rectangle2D area(int width, int height) {
+        return new Rectangle2D.Double(0, 0, width, height);
+    }
+}
