@@ -54,8 +54,9 @@ public record Table(String id, String title, String note, List<String> columns, 
     }
 
     /**
-     * A number; NaN shows as an empty cell. {@code digits} significant digits in Markdown, in plain notation between
-     * 0.001 and 100,000 and in scientific notation ({@code 2.43e-4}) outside; integers in Markdown as integers.
+     * A number; NaN shows as an empty cell. In Markdown rounded to {@code digits} significant digits, trailing zeros
+     * dropped, in plain notation between 0.001 and 100,000 and in scientific notation ({@code 2.43e-4}) outside;
+     * integers as integers.
      */
     public record Number(double value, int digits) implements Cell {
         @Override
@@ -100,12 +101,14 @@ public record Table(String id, String title, String note, List<String> columns, 
             String s = String.format(Locale.ROOT, "%." + (digits - 1) + "e", value);
             int e = s.indexOf('e');
             String mantissa = s.substring(0, e), exp = s.substring(e + 1);
-            int x = Integer.parseInt(exp);
-            return mantissa + "e" + x;
+            if (mantissa.contains(".")) {
+                mantissa = mantissa.replaceAll("\\.?0+$", "");
+            }
+            return mantissa + "e" + Integer.parseInt(exp);
         }
         java.math.BigDecimal d = new java.math.BigDecimal(value).round(new java.math.MathContext(digits,
                 java.math.RoundingMode.HALF_EVEN));
-        return d.toPlainString();
+        return d.stripTrailingZeros().toPlainString();
     }
 
     /** The table as RFC 4180 CSV: a header row, then the rows; a field with a comma, quote or line break quoted. */
