@@ -21,6 +21,7 @@ import org.jfree.chart.labels.XYItemLabelGenerator;
 import org.jfree.chart.plot.ValueMarker;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.chart.text.TextUtils;
 import org.jfree.chart.ui.RectangleAnchor;
 import org.jfree.chart.ui.TextAnchor;
 import org.jfree.data.xy.YIntervalSeries;
@@ -42,6 +43,11 @@ final class Charts {
         new Color(0x76B7B2), new Color(0x59A14F), new Color(0xEDC948), new Color(0xB07AA1), new Color(0xFF9DA7),
         new Color(0x9C755F), new Color(0xBAB0AC)};
     private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 12);
+
+    static {
+        // rotated text (the y axes' labels) as text, not as glyph outlines: readable and searchable in the SVG
+        TextUtils.setUseDrawRotatedStringWorkaround(false);
+    }
 
     private Charts() {
     }

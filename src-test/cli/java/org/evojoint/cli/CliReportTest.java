@@ -1,0 +1,239 @@
+package org.evojoint.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.StringReader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.stream.Collectors;
+import java.util.stream.Stream;
+
+import javax.imageio.ImageIO;
+import javax.xml.parsers.DocumentBuilderFactory;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.w3c.dom.Document;
+import org.w3c.dom.NodeList;
+import org.xml.sax.InputSource;
+
+/**
+ * {@code evojoint report} on the command line: samples/sweeps/tiny-report.json run once, reported, its plots read
+ * back (PNG sizes, SVG text and series, data CSVs), a reduced copy reported to the same bytes, and bad inputs
+ * refused in one line.
+ */
+class CliReportTest {
+
+    @TempDir
+    static Path tmp;
+    static Path sweep, report;
+
+    /** What the project commits of a sweep: the index, and per cell what a report needs. */
+    static final Set<String> REDUCED = Set.of("config.json", "summary.json", "generations.csv", "best-net.json");
+
+    @BeforeAll
+    static void runTheTinySweepAndReport() {
+        sweep = tmp.resolve("sweep");
+        CliRun s = CliRun.of("sweep", CliRun.sample("sweeps/tiny-report.json"), "--out", sweep, "-t", "1", "-q");
+        assertThat(s.exitCode()).as(s.err()).isZero();
+        CliRun r = CliRun.of("report", sweep);
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        report = sweep.resolve("report");
+        assertThat(r.out()).isEqualTo("report of 8 of 8 cells: 3 tables, 9 figures, 31 files in " + report + "; see "
+                + report.resolve("index.md") + System.lineSeparator());
+    }
+
+    static Map<String, byte[]> files(Path dir) throws IOException {
+        Map<String, byte[]> out = new TreeMap<>();
+        try (Stream<Path> s = Files.list(dir)) {
+            for (Path p : (Iterable<Path>) s::iterator) {
+                out.put(p.getFileName().toString(), Files.readAllBytes(p));
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void pngsHaveTheChartSize() throws IOException {
+        for (String f : List.of("fig3.png", "fig9.png", "fig5-0006.png")) {
+            BufferedImage image = ImageIO.read(report.resolve(f).toFile());
+            assertThat(image.getWidth()).as(f).isEqualTo(960);
+            assertThat(image.getHeight()).as(f).isEqualTo(600);
+        }
+    }
+
+    @Test
+    void svgsAreXmlWithTheAxisLabelsAndOneLegendEntryPerSeries() throws Exception {
+        Document fig3 = svg("fig3.svg");
+        List<String> texts = texts(fig3);
+        assertThat(texts).contains("cone radius (degrees)", "test MSE", "hidden nodes",
+                "Fig. 3: test MSE and hidden nodes against the cone radius");
+        assertThat(texts).filteredOn(t -> t.startsWith("test MSE, ") || t.startsWith("hidden nodes, ")).containsExactlyInAnyOrder(
+                "test MSE, dataset.hemisphere=\"as-sampled\"", "hidden nodes, dataset.hemisphere=\"as-sampled\"",
+                "test MSE, dataset.hemisphere=\"canonical\"", "hidden nodes, dataset.hemisphere=\"canonical\"");
+        List<String> fig10 = texts(svg("fig10.svg"));
+        assertThat(fig10).contains("cone radius (degrees)", "angle between components (degrees)", "test MSE",
+                "PC1 angle", "PC2 angle", "PC3 angle", "AMB test MSE", "non-AMB test MSE");
+        // Fig. 9's points are labelled with their radius
+        assertThat(texts(svg("fig9.svg"))).contains("60°", "120°", "AMB test MSE", "non-AMB test MSE");
+        // Fig. 5: the cone's boundary marker and four series of points
+        Document fig5 = svg("fig5-0000.svg");
+        assertThat(texts(fig5)).contains("boundary (60°)", "4-D distance, valid", "4-D distance, invalid",
+                "endpoint error, valid", "endpoint error, invalid");
+        assertThat(fig5.getElementsByTagName("ellipse").getLength() + fig5.getElementsByTagName("circle").getLength()
+                + fig5.getElementsByTagName("path").getLength()).isGreaterThanOrEqualTo(2 * 40);
+    }
+
+    static Document svg(String name) throws Exception {
+        DocumentBuilderFactory f = DocumentBuilderFactory.newInstance();
+        f.setNamespaceAware(true);
+        f.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
+        return f.newDocumentBuilder().parse(new InputSource(new StringReader(Files.readString(report.resolve(name)))));
+    }
+
+    static List<String> texts(Document d) {
+        NodeList n = d.getElementsByTagNameNS("*", "text");
+        List<String> out = new ArrayList<>();
+        for (int i = 0; i < n.getLength(); i++) {
+            out.add(n.item(i).getTextContent());
+        }
+        return out;
+    }
+
+    @Test
+    void eachPlotsDataCsvHasItsSeriesAndPoints() throws IOException {
+        List<String> fig3 = Files.readAllLines(report.resolve("fig3.csv"));
+        assertThat(fig3.get(0)).isEqualTo("series,axis,x,y,y_error,label");
+        assertThat(fig3).hasSize(1 + 4 * 2).allMatch(l -> csvFields(l) == 6);
+        assertThat(fig3.stream().skip(1).map(l -> l.substring(0, l.lastIndexOf("\",") + 1)).distinct()).hasSize(4);
+        List<String> fig10 = Files.readAllLines(report.resolve("fig10.csv"));
+        assertThat(fig10).hasSize(1 + 5 * 2);
+        assertThat(fig10.stream().filter(l -> l.contains(",y2,"))).hasSize(2 * 2);
+        List<String> fig5 = Files.readAllLines(report.resolve("fig5-0002.csv"));
+        assertThat(fig5).hasSize(1 + 2 * 40 + 1).last().isEqualTo("marker,x,60.0,,,boundary (60°)");
+        List<String> table3 = Files.readAllLines(report.resolve("table3.csv"));
+        assertThat(table3).hasSize(1 + 4 + 1);
+        assertThat(table3.get(0)).startsWith("source,constraint.radiusDeg,dataset.hemisphere,runs,test MSE min,");
+        assertThat(table3.get(5)).startsWith("\"paper, Table III regular\",,,5,4.79E-05,7.86E-04,3.31E-04,not given,");
+        assertThat(Files.readAllLines(report.resolve("cells.csv"))).hasSize(1 + 8);
+        assertThat(Files.readAllLines(report.resolve("amb.csv"))).hasSize(1 + 2);
+    }
+
+    /** Fields of a CSV line whose quoted fields hold no quotes or line breaks. */
+    static int csvFields(String line) {
+        int n = 1;
+        boolean quoted = false;
+        for (char c : line.toCharArray()) {
+            if (c == '"') {
+                quoted = !quoted;
+            } else if (c == ',' && !quoted) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    @Test
+    void theIndexShowsEveryTableAndLinksEveryFigure() throws IOException {
+        String index = Files.readString(report.resolve("index.md"));
+        assertThat(index).startsWith("# Report: sweep tiny-report\n").contains("**Cells reported: 8 of 8 complete**")
+                .contains("| paper, Table III regular |").contains("Data: [amb.csv](amb.csv)");
+        for (String fig : List.of("fig3", "fig4", "fig9", "fig10", "fig11", "fig5-0000", "fig5-0002", "fig5-0004",
+                "fig5-0006")) {
+            assertThat(index).contains("](" + fig + ".png)\n").contains("[SVG](" + fig + ".svg)")
+                    .contains("[data (CSV)](" + fig + ".csv)");
+        }
+        assertThat(index).contains("centred PCA").contains("sample standard deviation").contains("(2 repeats per point)");
+    }
+
+    @Test
+    void aReducedCopyGivesTheSameBytesAndSoDoesASecondRun(@TempDir Path dir) throws IOException {
+        Path reduced = dir.resolve("reduced");
+        Files.createDirectories(reduced);
+        for (String f : List.of("sweep.json", "cells.json", "cells.csv")) {
+            Files.copy(sweep.resolve(f), reduced.resolve(f));
+        }
+        try (Stream<Path> cells = Files.list(sweep.resolve("cells"))) {
+            for (Path c : (Iterable<Path>) cells::iterator) {
+                Path to = Files.createDirectories(reduced.resolve("cells").resolve(c.getFileName().toString()));
+                for (String f : REDUCED) {
+                    Files.copy(c.resolve(f), to.resolve(f));
+                }
+            }
+        }
+        CliRun r = CliRun.of("report", reduced, "--out", dir.resolve("r"));
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        Map<String, byte[]> full = files(report), copy = files(dir.resolve("r"));
+        assertThat(copy.keySet()).isEqualTo(full.keySet()).hasSize(31);
+        for (String f : full.keySet()) {
+            assertThat(copy.get(f)).as(f).isEqualTo(full.get(f));
+        }
+    }
+
+    @Test
+    void formatsAndFigureFiveCellsChooseTheFiles(@TempDir Path dir) throws IOException {
+        CliRun r = CliRun.of("report", sweep, "--out", dir, "--formats", "svg", "--fig5-cells", "1");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(files(dir).keySet().stream().filter(f -> f.startsWith("fig5")).collect(Collectors.toList()))
+                .containsExactly("fig5-0000.csv", "fig5-0000.svg");
+        assertThat(files(dir).keySet()).noneMatch(f -> f.endsWith(".png"));
+        assertThat(Files.readString(dir.resolve("index.md"))).contains("![Fig. 3: test MSE and hidden nodes against"
+                + " the cone radius](fig3.svg)");
+        assertThat(Files.readAllBytes(dir.resolve("fig3.svg"))).isEqualTo(Files.readAllBytes(report.resolve("fig3.svg")));
+    }
+
+    @Test
+    void badInputsAreOneLineWithTheirExitCodes(@TempDir Path dir) throws IOException {
+        Path notSweep = Files.createDirectories(dir.resolve("plain"));
+        Path pending = Files.createDirectories(dir.resolve("pending"));
+        Files.copy(sweep.resolve("sweep.json"), pending.resolve("sweep.json"));
+        Files.copy(sweep.resolve("cells.json"), pending.resolve("cells.json"));
+        Path damaged = dir.resolve("damaged");
+        Files.createDirectories(damaged.resolve("cells/0000"));
+        Files.copy(sweep.resolve("sweep.json"), damaged.resolve("sweep.json"));
+        Files.copy(sweep.resolve("cells.json"), damaged.resolve("cells.json"));
+        for (String f : REDUCED) {
+            Files.copy(sweep.resolve("cells/0000").resolve(f), damaged.resolve("cells/0000").resolve(f));
+        }
+        Files.writeString(damaged.resolve("cells/0000/summary.json"), "{\"generations\": 2,");
+        Path file = CliRun.write(dir, "file.txt", "not a directory");
+        Object[][] cases = {
+            {new Object[] {"report", dir.resolve("missing")}, ExitCodes.BAD_INPUT,
+                "evojoint: " + dir.resolve("missing") + ": does not exist"},
+            {new Object[] {"report", notSweep}, ExitCodes.BAD_INPUT,
+                "evojoint: " + notSweep + ": is not a sweep directory (it has no sweep.json)"},
+            {new Object[] {"report", pending}, ExitCodes.BAD_INPUT,
+                "evojoint: " + pending + ": no complete cell yet (0 of 8 cells); nothing to report"},
+            {new Object[] {"report", damaged}, ExitCodes.BAD_INPUT,
+                "evojoint: " + damaged.resolve("cells/0000/summary.json") + ": "},
+            {new Object[] {"report", sweep, "--out", file}, ExitCodes.IO_ERROR,
+                "evojoint: " + file + ": is a file, not a directory; give a directory for the report"},
+            {new Object[] {"report", sweep, "--out", file.resolve("below")}, ExitCodes.IO_ERROR,
+                "evojoint: " + file.resolve("below") + ": cannot be created: " + file + " is a file"},
+            {new Object[] {"report", sweep, "--out", Path.of("/proc/evojoint-report")}, ExitCodes.IO_ERROR,
+                "evojoint: /proc/evojoint-report: cannot be created: "},
+            {new Object[] {"report", sweep, "--formats", "png,gif"}, ExitCodes.USAGE,
+                "evojoint: --formats must list png and/or svg, separated by commas, got 'png,gif'"},
+            {new Object[] {"report", sweep, "--fig5-cells", "-1"}, ExitCodes.USAGE,
+                "evojoint: --fig5-cells must be at least 0, got -1"},
+        };
+        for (Object[] c : cases) {
+            CliRun r = CliRun.of((Object[]) c[0]);
+            assertThat(r.exitCode()).as(r.err()).isEqualTo(c[1]);
+            assertThat(r.errLines()).as(r.err()).hasSize(1);
+            assertThat(r.err()).startsWith((String) c[2]).doesNotContain("Exception");
+        }
+        for (Path p : List.of(pending, damaged)) {
+            assertThat(p.resolve("report")).doesNotExist();
+        }
+        assertThat(Files.readString(file)).isEqualTo("not a directory");
+    }
+}
