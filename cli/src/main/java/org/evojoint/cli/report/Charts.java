@@ -16,6 +16,8 @@ import org.evojoint.report.Figure;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.LogAxis;
 import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.NumberTickUnit;
+import org.jfree.chart.axis.TickUnits;
 import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.labels.XYItemLabelGenerator;
 import org.jfree.chart.plot.ValueMarker;
@@ -88,6 +90,12 @@ final class Charts {
             log.setSmallestValue(1e-12);
             // ticks as 2.51E-4 rather than powers with fractional exponents; Locale.ROOT, whatever the machine's
             log.setNumberFormatOverride(new DecimalFormat("0.00E0", DecimalFormatSymbols.getInstance(Locale.ROOT)));
+            // tick steps of at least a tenth of a decade: finer ones crowd the axis with near-equal labels
+            TickUnits steps = new TickUnits();
+            for (double step : new double[] {0.1, 0.2, 0.25, 0.5, 1, 2, 3, 5, 10}) {
+                steps.add(new NumberTickUnit(step));
+            }
+            log.setStandardTickUnits(steps);
             axis = log;
         } else {
             NumberAxis n = new NumberAxis(a.label());
