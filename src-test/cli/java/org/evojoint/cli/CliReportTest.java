@@ -180,11 +180,14 @@ class CliReportTest {
 
     @Test
     void formatsAndFigureFiveCellsChooseTheFiles(@TempDir Path dir) throws IOException {
+        assertThat(CliRun.of("report", sweep, "--out", dir).exitCode()).isZero();
+        Files.writeString(dir.resolve("notes.md"), "the user's own");
+        // again into the same directory: the earlier report's files this one does not have are removed
         CliRun r = CliRun.of("report", sweep, "--out", dir, "--formats", "svg", "--fig5-cells", "1");
         assertThat(r.exitCode()).as(r.err()).isZero();
         assertThat(files(dir).keySet().stream().filter(f -> f.startsWith("fig5")).collect(Collectors.toList()))
                 .containsExactly("fig5-0000.csv", "fig5-0000.svg");
-        assertThat(files(dir).keySet()).noneMatch(f -> f.endsWith(".png"));
+        assertThat(files(dir).keySet()).noneMatch(f -> f.endsWith(".png")).contains("notes.md");
         assertThat(Files.readString(dir.resolve("index.md"))).contains("![Fig. 3: test MSE and hidden nodes against"
                 + " the cone radius](fig3.svg)");
         assertThat(Files.readAllBytes(dir.resolve("fig3.svg"))).isEqualTo(Files.readAllBytes(report.resolve("fig3.svg")));

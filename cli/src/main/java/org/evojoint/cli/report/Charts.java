@@ -23,6 +23,7 @@ import org.jfree.chart.labels.XYItemLabelGenerator;
 import org.jfree.chart.plot.ValueMarker;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.chart.text.TextUtils;
 import org.jfree.chart.ui.RectangleAnchor;
 import org.jfree.chart.ui.TextAnchor;
@@ -111,11 +112,20 @@ final class Charts {
     /** The series of {@code f} on axis {@code index} ({@code second}: the right axis) as one dataset and renderer. */
     private static void add(XYPlot plot, int index, Figure f, boolean second) {
         YIntervalSeriesCollection data = new YIntervalSeriesCollection();
-        XYErrorRenderer r = new XYErrorRenderer();
-        r.setDrawXError(false);
-        r.setCapLength(6);
-        boolean log = (second ? f.y2() : f.y()).log();
         List<Figure.Series> all = f.series();
+        // error bars only where there are any: an error renderer draws a (zero-length) bar and caps for every
+        // point, which for Fig. 5's thousand points triples the SVG for nothing
+        boolean errors = all.stream().anyMatch(x -> x.secondAxis() == second && x.hasErrors());
+        XYLineAndShapeRenderer r;
+        if (errors) {
+            XYErrorRenderer e = new XYErrorRenderer();
+            e.setDrawXError(false);
+            e.setCapLength(6);
+            r = e;
+        } else {
+            r = new XYLineAndShapeRenderer();
+        }
+        boolean log = (second ? f.y2() : f.y()).log();
         int k = 0;
         for (int s = 0; s < all.size(); s++) {
             Figure.Series series = all.get(s);

@@ -10,6 +10,8 @@ import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
 
 import javax.imageio.ImageIO;
 
@@ -60,8 +62,17 @@ public final class ReportFiles {
     }
 
     /**
+     * The names of the files a report writes: its tables, its figures' images and data, and the index. An earlier
+     * report's file of such a name that this report does not write (a Fig. 5 of a combination no longer chosen)
+     * is removed, so that the directory holds one report; every other file is left alone.
+     */
+    static final Pattern OWN = Pattern.compile("(cells|table2|table3|amb)\\.csv|fig(3|4|9|10|11|5-[0-9]+)\\.(png|svg|csv)"
+            + "|index\\.md");
+
+    /**
      * Writes {@code files} into the directory {@code out} (created if missing), each atomically, replacing files
-     * of the same names and leaving others alone.
+     * of the same names, then removes the files of an earlier report that this one does not have ({@link #OWN});
+     * other files are left alone.
      *
      * @throws OutputPathException when {@code out} is not a directory or cannot be created or written
      */
@@ -78,6 +89,16 @@ public final class ReportFiles {
             } catch (UncheckedIOException e) {
                 throw new OutputPathException(out, "cannot be written: " + reason(e.getCause()));
             }
+        }
+        try (Stream<Path> list = Files.list(out)) {
+            for (Path p : (Iterable<Path>) list::iterator) {
+                String name = p.getFileName().toString();
+                if (!files.containsKey(name) && OWN.matcher(name).matches() && Files.isRegularFile(p)) {
+                    Files.delete(p);
+                }
+            }
+        } catch (IOException e) {
+            throw new OutputPathException(out, "cannot remove an earlier report's file: " + reason(e));
         }
     }
 
@@ -113,8 +134,15 @@ public final class ReportFiles {
     static byte[] svg(JFreeChart chart, String id) {
         SVGGraphics2D g = new SVGGraphics2D(WIDTH, HEIGHT);
         g.setDefsKeyPrefix(id + "-");
+        // coordinates to a hundredth of a pixel, not to 16 digits: a third of the size, the same picture
+        g.setGeomDoubleConverter(ReportFiles::hundredths);
         chart.draw(g, Charts.area(WIDTH, HEIGHT));
         return utf8(g.getSVGDocument());
+    }
+
+    /** {@code v} rounded to two decimals, written as Java writes doubles ({@code 707.0}, {@code 481.75}). */
+    static String hundredths(double v) {
+        return Double.toString(Math.round(v * 100) / 100.0);
     }
 
     private static byte[] utf8(String s) {
