@@ -60,16 +60,24 @@ public record Figure(String id, String title, String caption, Axis x, Axis y, Ax
     }
 
     /**
-     * A series: a name for the legend, which y axis it uses, how it is drawn, and its points.
+     * A series: a name for the legend, which y axis it uses, how it is drawn, its points, and whether it holds
+     * reference values (the paper's) rather than evojoint's. The report's figures have no reference series today:
+     * the paper's figures are images whose data its text does not give; its tables' values are in the tables.
      *
      * @param name       the legend entry
      * @param secondAxis whether it is plotted against the right y axis
      * @param style      lines or points
      * @param points     the points
+     * @param reference  whether the values are the paper's, which a renderer draws apart (grey, dotted)
      */
-    public record Series(String name, boolean secondAxis, Style style, List<Point> points) {
+    public record Series(String name, boolean secondAxis, Style style, List<Point> points, boolean reference) {
         public Series {
             points = List.copyOf(points);
+        }
+
+        /** A series of evojoint's values. */
+        public Series(String name, boolean secondAxis, Style style, List<Point> points) {
+            this(name, secondAxis, style, points, false);
         }
 
         /** Whether any point has an error bar. */
@@ -103,13 +111,14 @@ public record Figure(String id, String title, String caption, Axis x, Axis y, Ax
 
     /**
      * The plotted data as CSV: {@code series,axis,x,y,y_error,label}, one row per point in series order, numbers
-     * written exactly; {@code axis} is {@code y} or {@code y2}. Markers follow as rows of series {@code marker}.
+     * written exactly; {@code axis} is {@code y} or {@code y2}. Markers follow as rows of series {@code marker}. A
+     * reference series' name is written as {@code paper: NAME}.
      */
     public String toCsv() {
         StringBuilder sb = new StringBuilder("series,axis,x,y,y_error,label\n");
         for (Series s : series) {
             for (Point p : s.points()) {
-                sb.append(Table.csvField(s.name())).append(',').append(s.secondAxis() ? "y2" : "y").append(',')
+                sb.append(Table.csvField(s.reference() ? "paper: " + s.name() : s.name())).append(',').append(s.secondAxis() ? "y2" : "y").append(',')
                         .append(num(p.x())).append(',').append(num(p.y())).append(',').append(num(p.yError()))
                         .append(',').append(Table.csvField(p.label())).append('\n');
             }

@@ -33,7 +33,8 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
 /**
  * Turns a report {@link Figure} into a JFreeChart chart: an XY plot, the x axis and one or two y axes (linear or
  * logarithmic), each axis's series in one dataset drawn by an error-bar renderer (lines and points, or points
- * only), point labels, and vertical markers. Colours come from one fixed palette in series order, so that the same
+ * only), point labels, and vertical markers. A reference series (the paper's values) is drawn grey and dotted with
+ * open points, and its legend entry starts with "paper: ". Colours come from one fixed palette in series order, so that the same
  * figure always draws the same picture, and a series keeps its colour whichever axis it is on.
  *
  * <p>On a logarithmic axis an error bar whose lower end would reach zero or below (a standard deviation larger than
@@ -45,6 +46,8 @@ final class Charts {
     private static final Color[] PALETTE = {new Color(0x4E79A7), new Color(0xF28E2B), new Color(0xE15759),
         new Color(0x76B7B2), new Color(0x59A14F), new Color(0xEDC948), new Color(0xB07AA1), new Color(0xFF9DA7),
         new Color(0x9C755F), new Color(0xBAB0AC)};
+    /** The paper's values: grey, dotted, open points, so that they never pass for evojoint's. */
+    private static final Color REFERENCE = new Color(0x555555);
     private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 12);
 
     static {
@@ -143,14 +146,16 @@ final class Charts {
                 ys.add(p.x(), p.y(), lo, p.y() + e);
             }
             data.addSeries(ys);
-            Paint colour = PALETTE[s % PALETTE.length];
+            Paint colour = series.reference() ? REFERENCE : PALETTE[s % PALETTE.length];
             boolean scatter = series.style() == Figure.Style.SCATTER;
             r.setSeriesPaint(k, colour);
             r.setSeriesLinesVisible(k, !scatter);
             r.setSeriesShapesVisible(k, true);
             r.setSeriesShape(k, shape(scatter ? 2.5 : 3.5));
+            float[] dash = series.reference() ? new float[] {1.5f, 3} : second ? new float[] {5, 3} : null;
             r.setSeriesStroke(k, new BasicStroke(second ? 1.5f : 2f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND,
-                    10, second ? new float[] {5, 3} : null, 0));
+                    10, dash, 0));
+            r.setSeriesShapesFilled(k, !series.reference());
             boolean labels = series.points().stream().anyMatch(p -> !p.label().isEmpty());
             r.setSeriesItemLabelsVisible(k, labels);
             k++;
@@ -159,7 +164,8 @@ final class Charts {
         r.setDefaultItemLabelGenerator(labels(f));
         r.setLegendItemLabelGenerator((dataset, series) -> {
             String key = dataset.getSeriesKey(series).toString();
-            return key.substring(key.indexOf(": ") + 2);
+            Figure.Series fs = f.series().get(Integer.parseInt(key.substring(0, key.indexOf(':'))));
+            return (fs.reference() ? "paper: " : "") + fs.name();
         });
         plot.setDataset(index, data);
         plot.setRenderer(index, r);

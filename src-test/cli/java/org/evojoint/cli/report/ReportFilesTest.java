@@ -1,0 +1,76 @@
+package org.evojoint.cli.report;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayInputStream;
+import java.nio.charset.StandardCharsets;
+import java.util.List;
+import java.util.Map;
+
+import javax.imageio.ImageIO;
+
+import org.evojoint.report.Figure;
+import org.evojoint.report.Report;
+import org.evojoint.report.Table;
+import org.junit.jupiter.api.Test;
+
+/** The report's files from a hand-made report: names, a reference series drawn apart, determinism. */
+class ReportFilesTest {
+
+    static {
+        System.setProperty("java.awt.headless", "true"); // as evojoint report runs
+    }
+
+    static final Figure FIGURE = new Figure("fig1", "A figure", "What it shows.", Figure.Axis.linear("x label"),
+            Figure.Axis.log("y label"), Figure.Axis.linear("y2 label"), List.of(
+                    new Figure.Series("ours", false, Figure.Style.LINE, List.of(new Figure.Point(1, 1e-3, 2e-3, "a"),
+                            Figure.Point.of(2, 2e-3))),
+                    new Figure.Series("theirs", false, Figure.Style.SCATTER, List.of(Figure.Point.of(1, 3e-3)), true),
+                    new Figure.Series("count", true, Figure.Style.LINE, List.of(Figure.Point.of(1, 5)))),
+            List.of(new Figure.Marker(1.5, "edge")));
+    static final Report REPORT = new Report("A report", "Intro.", 1, 2, List.of(new Table("t1", "A table", "",
+            List.of("a"), List.of(List.of(Table.number(1.5))))), List.of(FIGURE));
+
+    @Test
+    void everyFileOnceAndTheIndexLast() {
+        Map<String, byte[]> files = ReportFiles.render(REPORT, List.of("png", "svg"));
+        assertThat(files.keySet()).containsExactly("t1.csv", "fig1.csv", "fig1.png", "fig1.svg", "index.md");
+        assertThat(text(files, "fig1.csv")).isEqualTo("series,axis,x,y,y_error,label\n"
+                + "ours,y,1.0,0.001,0.002,a\nours,y,2.0,0.002,,\npaper: theirs,y,1.0,0.003,,\ncount,y2,1.0,5.0,,\n"
+                + "marker,x,1.5,,,edge\n");
+        assertThat(text(files, "index.md")).isEqualTo("# A report\n\nIntro.\n\n## Tables\n\n### A table\n\n| a |\n"
+                + "|---|\n| 1.5 |\n\nData: [t1.csv](t1.csv)\n\n## Figures\n\n### A figure\n\n![A figure](fig1.png)\n\n"
+                + "What it shows.\n\nFiles: [PNG](fig1.png) [SVG](fig1.svg) [data (CSV)](fig1.csv)\n");
+    }
+
+    @Test
+    void theReferenceSeriesIsDrawnApartAndEveryLabelIsText() throws Exception {
+        Map<String, byte[]> files = ReportFiles.render(REPORT, List.of("png", "svg"));
+        String svg = text(files, "fig1.svg");
+        assertThat(svg).contains(">paper: theirs<", ">ours<", ">count<", ">x label<", ">y label<", ">y2 label<",
+                ">edge<", ">a<").contains("rgb(85,85,85)");
+        BufferedImage png = ImageIO.read(new ByteArrayInputStream(files.get("fig1.png")));
+        assertThat(png.getWidth()).isEqualTo(ReportFiles.WIDTH);
+        assertThat(png.getHeight()).isEqualTo(ReportFiles.HEIGHT);
+    }
+
+    @Test
+    void theSameReportGivesTheSameBytes() {
+        Map<String, byte[]> a = ReportFiles.render(REPORT, List.of("png", "svg"));
+        Map<String, byte[]> b = ReportFiles.render(REPORT, List.of("png", "svg"));
+        a.forEach((name, bytes) -> assertThat(b.get(name)).as(name).isEqualTo(bytes));
+        assertThat(text(a, "fig1.svg")).contains("id='fig1-clip-0'").doesNotContainPattern("id='_\\d");
+    }
+
+    @Test
+    void coordinatesAreWrittenToHundredths() {
+        assertThat(ReportFiles.hundredths(707.0036860319577)).isEqualTo("707.0");
+        assertThat(ReportFiles.hundredths(481.75021130413825)).isEqualTo("481.75");
+        assertThat(ReportFiles.hundredths(-311.7548828125)).isEqualTo("-311.75");
+    }
+
+    static String text(Map<String, byte[]> files, String name) {
+        return new String(files.get(name), StandardCharsets.UTF_8);
+    }
+}
