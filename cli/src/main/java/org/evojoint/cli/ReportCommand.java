@@ -33,7 +33,7 @@ final class ReportCommand implements Callable<Integer> {
 
     @Option(names = {"-o", "--out"}, paramLabel = "OUT",
             description = "Directory to write into (default: SWEEP_DIR/report); files of the same names are"
-                    + " replaced.")
+                    + " replaced, an earlier report's files this one does not write are removed, others kept.")
     Path out;
 
     @Option(names = "--formats", paramLabel = "F[,F]", defaultValue = "png,svg",
