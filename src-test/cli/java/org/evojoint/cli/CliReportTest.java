@@ -47,7 +47,7 @@ class CliReportTest {
         CliRun r = CliRun.of("report", sweep);
         assertThat(r.exitCode()).as(r.err()).isZero();
         report = sweep.resolve("report");
-        assertThat(r.out()).isEqualTo("report of 8 of 8 cells: 3 tables, 9 figures, 31 files in " + report + "; see "
+        assertThat(r.out()).isEqualTo("report of 8 of 8 cells: 3 tables, 9 figures, 43 files in " + report + "; see "
                 + report.resolve("index.md") + System.lineSeparator());
     }
 
@@ -152,6 +152,12 @@ class CliReportTest {
                     .contains("[data (CSV)](" + fig + ".csv)");
         }
         assertThat(index).contains("centred PCA").contains("sample standard deviation").contains("(2 repeats per point)");
+        // each table's and figure's section also stands alone, for a document that includes one of them
+        for (String part : List.of("cells", "table3", "amb", "fig3", "fig9", "fig5-0006")) {
+            String section = Files.readString(report.resolve(part + ".md"));
+            assertThat(section).startsWith("### ").endsWith(".csv)\n");
+            assertThat(index).contains(section);
+        }
     }
 
     @Test
@@ -172,7 +178,7 @@ class CliReportTest {
         CliRun r = CliRun.of("report", reduced, "--out", dir.resolve("r"));
         assertThat(r.exitCode()).as(r.err()).isZero();
         Map<String, byte[]> full = files(report), copy = files(dir.resolve("r"));
-        assertThat(copy.keySet()).isEqualTo(full.keySet()).hasSize(31);
+        assertThat(copy.keySet()).isEqualTo(full.keySet()).hasSize(43);
         for (String f : full.keySet()) {
             assertThat(copy.get(f)).as(f).isEqualTo(full.get(f));
         }
@@ -186,7 +192,7 @@ class CliReportTest {
         CliRun r = CliRun.of("report", sweep, "--out", dir, "--formats", "svg", "--fig5-cells", "1");
         assertThat(r.exitCode()).as(r.err()).isZero();
         assertThat(files(dir).keySet().stream().filter(f -> f.startsWith("fig5")).collect(Collectors.toList()))
-                .containsExactly("fig5-0000.csv", "fig5-0000.svg");
+                .containsExactly("fig5-0000.csv", "fig5-0000.md", "fig5-0000.svg");
         assertThat(files(dir).keySet()).noneMatch(f -> f.endsWith(".png")).contains("notes.md");
         assertThat(Files.readString(dir.resolve("index.md"))).contains("![Fig. 3: test MSE and hidden nodes against"
                 + " the cone radius](fig3.svg)");

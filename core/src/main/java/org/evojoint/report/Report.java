@@ -34,29 +34,41 @@ public record Report(String title, String introduction, int completeCells, int t
                 .append("\n\n");
         if (!tables.isEmpty()) {
             sb.append("## Tables\n\n");
-            for (Table t : tables) {
-                sb.append("### ").append(t.title()).append("\n\n");
-                if (!t.note().isBlank()) {
-                    sb.append(t.note().strip()).append("\n\n");
-                }
-                sb.append(t.toMarkdown()).append('\n').append("Data: [").append(t.id()).append(".csv](")
-                        .append(t.id()).append(".csv)\n\n");
-            }
+            tables.forEach(t -> sb.append(section(t)).append('\n'));
         }
         if (!figures.isEmpty()) {
             sb.append("## Figures\n\n");
-            for (Figure f : figures) {
-                sb.append("### ").append(f.title()).append("\n\n");
-                sb.append("![").append(f.title().replace("]", "\\]")).append("](").append(f.id()).append('.')
-                        .append(imageFormats.get(0)).append(")\n\n");
-                sb.append(f.caption().strip()).append("\n\nFiles:");
-                for (String fmt : imageFormats) {
-                    sb.append(" [").append(fmt.toUpperCase(java.util.Locale.ROOT)).append("](").append(f.id())
-                            .append('.').append(fmt).append(")");
-                }
-                sb.append(" [data (CSV)](").append(f.id()).append(".csv)\n\n");
-            }
+            figures.forEach(f -> sb.append(section(f, imageFormats)).append('\n'));
         }
         return sb.toString().stripTrailing() + "\n";
+    }
+
+    /**
+     * A table's section of {@link #index}, on its own (written as {@code ID.md}, so that a document can include
+     * one table): its title as a level-3 heading, its note, the table in Markdown and a link to its CSV file.
+     */
+    public static String section(Table t) {
+        StringBuilder sb = new StringBuilder("### ").append(t.title()).append("\n\n");
+        if (!t.note().isBlank()) {
+            sb.append(t.note().strip()).append("\n\n");
+        }
+        return sb.append(t.toMarkdown()).append('\n').append("Data: [").append(t.id()).append(".csv](")
+                .append(t.id()).append(".csv)\n").toString();
+    }
+
+    /**
+     * A figure's section of {@link #index}, on its own (written as {@code ID.md}): its title, the image in the first
+     * of {@code imageFormats}, its caption and links to its image files and data.
+     */
+    public static String section(Figure f, List<String> imageFormats) {
+        StringBuilder sb = new StringBuilder("### ").append(f.title()).append("\n\n");
+        sb.append("![").append(f.title().replace("]", "\\]")).append("](").append(f.id()).append('.')
+                .append(imageFormats.get(0)).append(")\n\n");
+        sb.append(f.caption().strip()).append("\n\nFiles:");
+        for (String fmt : imageFormats) {
+            sb.append(" [").append(fmt.toUpperCase(java.util.Locale.ROOT)).append("](").append(f.id())
+                    .append('.').append(fmt).append(")");
+        }
+        return sb.append(" [data (CSV)](").append(f.id()).append(".csv)\n").toString();
     }
 }

@@ -35,7 +35,8 @@ class ReportFilesTest {
     @Test
     void everyFileOnceAndTheIndexLast() {
         Map<String, byte[]> files = ReportFiles.render(REPORT, List.of("png", "svg"));
-        assertThat(files.keySet()).containsExactly("t1.csv", "fig1.csv", "fig1.png", "fig1.svg", "index.md");
+        assertThat(files.keySet()).containsExactly("t1.csv", "t1.md", "fig1.csv", "fig1.png", "fig1.svg", "fig1.md",
+                "index.md");
         assertThat(text(files, "fig1.csv")).isEqualTo("series,axis,x,y,y_error,label\n"
                 + "ours,y,1.0,0.001,0.002,a\nours,y,2.0,0.002,,\npaper: theirs,y,1.0,0.003,,\ncount,y2,1.0,5.0,,\n"
                 + "marker,x,1.5,,,edge\n");

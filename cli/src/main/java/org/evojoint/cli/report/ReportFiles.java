@@ -24,8 +24,9 @@ import org.jfree.chart.JFreeChart;
 import org.jfree.svg.SVGGraphics2D;
 
 /**
- * The files of a {@link Report}: every table as {@code ID.csv} (and in {@code index.md}), every figure as
- * {@code ID.png} and/or {@code ID.svg} with its data as {@code ID.csv}, and {@code index.md}. Everything is
+ * The files of a {@link Report}: every table as {@code ID.csv} and its section of {@code index.md} as {@code ID.md},
+ * every figure as {@code ID.png} and/or {@code ID.svg} with its data as {@code ID.csv} and its section as
+ * {@code ID.md}, and {@code index.md}. Everything is
  * rendered in memory first, so that a failure leaves nothing written; then each file is written atomically.
  *
  * <p>Charts are drawn by JFreeChart, headless: PNG through {@link ImageIO}, SVG through JFreeSVG's
@@ -49,6 +50,7 @@ public final class ReportFiles {
         Map<String, byte[]> files = new LinkedHashMap<>();
         for (Table t : report.tables()) {
             files.put(t.id() + ".csv", utf8(t.toCsv()));
+            files.put(t.id() + ".md", utf8(Report.section(t)));
         }
         for (Figure f : report.figures()) {
             files.put(f.id() + ".csv", utf8(f.toCsv()));
@@ -56,6 +58,7 @@ public final class ReportFiles {
             for (String fmt : formats) {
                 files.put(f.id() + "." + fmt, fmt.equals("png") ? png(chart) : svg(chart, f.id()));
             }
+            files.put(f.id() + ".md", utf8(Report.section(f, formats)));
         }
         files.put(INDEX, utf8(report.index(formats)));
         return files;
@@ -66,8 +69,8 @@ public final class ReportFiles {
      * report's file of such a name that this report does not write (a Fig. 5 of a combination no longer chosen)
      * is removed, so that the directory holds one report; every other file is left alone.
      */
-    static final Pattern OWN = Pattern.compile("(cells|table2|table3|amb)\\.csv|fig(3|4|9|10|11|5-[0-9]+)\\.(png|svg|csv)"
-            + "|index\\.md");
+    static final Pattern OWN = Pattern.compile("(cells|table2|table3|amb)\\.(csv|md)"
+            + "|fig(3|4|9|10|11|5-[0-9]+)\\.(png|svg|csv|md)|index\\.md");
 
     /**
      * Writes {@code files} into the directory {@code out} (created if missing), each atomically, replacing files
