@@ -33,6 +33,20 @@ class ReportFilesTest {
             List.of("a"), List.of(List.of(Table.number(1.5))))), List.of(FIGURE));
 
     @Test
+    void aLinearAxisWhoseValuesAreAllOneGetsARangeOfItsOwn() {
+        Figure flat = new Figure("flat", "Flat", "All zero.", Figure.Axis.linear("x"), Figure.Axis.linear("angle"),
+                null, List.of(new Figure.Series("zero", false, Figure.Style.LINE, List.of(Figure.Point.of(10, 0),
+                        Figure.Point.of(20, 0)))), List.of());
+        org.jfree.data.Range r = Charts.chart(flat).getXYPlot().getRangeAxis().getRange();
+        assertThat(r.getLowerBound()).isEqualTo(-1);
+        assertThat(r.getUpperBound()).isEqualTo(1);
+        // a varying axis keeps JFreeChart's own range about its data
+        org.jfree.data.Range x = Charts.chart(flat).getXYPlot().getDomainAxis().getRange();
+        assertThat(x.getLowerBound()).isLessThan(10).isGreaterThan(9);
+        assertThat(x.getUpperBound()).isGreaterThan(20).isLessThan(21);
+    }
+
+    @Test
     void everyFileOnceAndTheIndexLast() {
         Map<String, byte[]> files = ReportFiles.render(REPORT, List.of("png", "svg"));
         assertThat(files.keySet()).containsExactly("t1.csv", "t1.md", "fig1.csv", "fig1.png", "fig1.svg", "fig1.md",

@@ -70,6 +70,10 @@ final class Charts {
             plot.setRangeAxis(1, axis(f.y2()));
             add(plot, 1, f, true);
         }
+        for (int i = 0; i < plot.getRangeAxisCount(); i++) {
+            widenFlat(plot, plot.getRangeAxis(i));
+        }
+        widenFlat(plot, plot.getDomainAxis());
         for (Figure.Marker m : f.markers()) {
             ValueMarker vm = new ValueMarker(m.x(), Color.DARK_GRAY, new BasicStroke(1.2f, BasicStroke.CAP_BUTT,
                     BasicStroke.JOIN_MITER, 10, new float[] {6, 4}, 0));
@@ -85,6 +89,21 @@ final class Charts {
         chart.setAntiAlias(true);
         chart.setTextAntiAlias(true);
         return chart;
+    }
+
+    /**
+     * Gives a linear axis whose data are all one value (Fig. 10's angles below 90 degrees, all 0) a range of its
+     * own: JFreeChart would auto-range it to 1e-8 about the value and label every tick "0" or "-0".
+     */
+    private static void widenFlat(XYPlot plot, ValueAxis axis) {
+        if (!(axis instanceof NumberAxis)) {
+            return;
+        }
+        org.jfree.data.Range r = plot.getDataRange(axis);
+        if (r != null && r.getLength() == 0) {
+            double v = r.getCentralValue(), d = v == 0 ? 1 : Math.abs(v) * 0.1;
+            axis.setRange(v - d, v + d);
+        }
     }
 
     private static ValueAxis axis(Figure.Axis a) {
