@@ -30,6 +30,13 @@ class ConeContainsTest {
     }
 
     @Test
+    void itsTextGivesTheRadiusInDegreesWithoutRoundingNoise() {
+        assertThat(ConeConstraint.ofDegrees(Vec3.Y, 60).radiusDegrees()).isNotEqualTo(60.0); // the noise itself
+        assertThat(ConeConstraint.ofDegrees(Vec3.Y, 60).toString()).endsWith(", radius 60.0 deg)");
+        assertThat(ConeConstraint.ofDegrees(Vec3.Y, 22.5).toString()).endsWith(", radius 22.5 deg)");
+    }
+
+    @Test
     void theBoundaryCountsAsInsideWithinItsTolerance() {
         ConeConstraint cone = ConeConstraint.ofDegrees(Vec3.Y, 20);
         SplittableRandom rnd = new SplittableRandom(12);

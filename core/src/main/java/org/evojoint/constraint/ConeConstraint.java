@@ -97,6 +97,7 @@ public final class ConeConstraint implements Constraint {
 
     @Override
     public String toString() {
-        return "cone(center " + center + ", radius " + radiusDegrees() + " deg)";
+        // rounded to 1e-9 degree for display: the radius is kept in radians, and 60 degrees comes back as 59.99999999999999
+        return "cone(center " + center + ", radius " + Math.round(radiusDegrees() * 1e9) / 1e9 + " deg)";
     }
 }
