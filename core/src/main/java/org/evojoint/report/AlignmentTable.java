@@ -22,12 +22,12 @@ final class AlignmentTable {
 
     static Table of(SweepResults s, List<Combination> combos, CellDatasets data) {
         int axisKey = s.keys().indexOf(ReportBuilder.AXIS);
+        // the other values, as the report shows them: a labelled entry's label even if it holds the axis
+        int axisColumn = s.columns().indexOf(ReportBuilder.AXIS);
         List<String> cols = new ArrayList<>(List.of("source", "alignment"));
-        List<String> rest = new ArrayList<>();
-        for (String k : s.keys()) {
-            if (!k.equals(ReportBuilder.AXIS)) {
-                rest.add(k);
-            }
+        List<String> rest = new ArrayList<>(s.columns());
+        if (axisColumn >= 0) {
+            rest.remove(axisColumn);
         }
         cols.addAll(rest);
         cols.addAll(List.of("runs", "contribution variance (uncentred, population) mean", "sd",
@@ -38,9 +38,10 @@ final class AlignmentTable {
             List<CellResult> cells = c.cells();
             JsonNode axis = cells.get(0).values().get(axisKey);
             List<Table.Cell> r = new ArrayList<>(List.of(Table.text("evojoint"), Table.text(axis.toString())));
-            for (int k = 0; k < s.keys().size(); k++) {
-                if (k != axisKey) {
-                    r.add(Table.text(cells.get(0).label(k)));
+            List<String> shown = s.shown(cells.get(0));
+            for (int k = 0; k < shown.size(); k++) {
+                if (k != axisColumn) {
+                    r.add(Table.text(shown.get(k)));
                 }
             }
             r.add(Table.number(cells.size()));

@@ -19,17 +19,20 @@ import org.evojoint.config.RunConfig;
  * @param combination   its 0-based combination of values
  * @param repeat        its 1-based repeat
  * @param values        the varied values, in the order of the sweep's keys
+ * @param picks         which value of each entry of the sweep's {@code vary} the cell takes (0-based)
  * @param datasetSeed   the dataset seed
  * @param evolutionSeed the evolution seed
  * @param dir           its run directory
  * @param config        its configuration ({@code config.json})
  * @param summary       its {@code summary.json}
  */
-public record CellResult(String id, int index, int combination, int repeat, List<JsonNode> values, long datasetSeed,
-                         long evolutionSeed, Path dir, RunConfig config, CellSummary summary) {
+public record CellResult(String id, int index, int combination, int repeat, List<JsonNode> values,
+                         List<Integer> picks, long datasetSeed, long evolutionSeed, Path dir, RunConfig config,
+                         CellSummary summary) {
 
     public CellResult {
         values = copy(values);
+        picks = List.copyOf(picks);
     }
 
     @Override
@@ -37,9 +40,17 @@ public record CellResult(String id, int index, int combination, int repeat, List
         return copy(values);
     }
 
-    /** Value {@code k} as compact JSON ({@code 20}, {@code "X"}), the label the report gives it. */
+    /**
+     * Value {@code k} as compact JSON ({@code 20}, {@code "X"}), as the report shows the value of an entry without
+     * labels ({@link SweepResults#shown}).
+     */
     public String label(int k) {
         return values.get(k).toString();
+    }
+
+    /** The constraint's shape: the joint's kind, cone or polygon. */
+    public ConstraintConfig.Shape kind() {
+        return config.constraint().shape();
     }
 
     /** The cone radius in degrees, or NaN for a polygon. */

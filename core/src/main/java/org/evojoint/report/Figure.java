@@ -5,9 +5,10 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * A plot of the report, independent of any plotting toolkit: what is on each axis, the series of points (each
- * point with an optional error bar and label), an optional second y axis, and vertical markers. A renderer draws
- * it; {@link #toCsv()} is its data, one row per point. Immutable.
+ * A plot of the report, independent of any plotting toolkit: what is on each axis (an x axis may name its integer
+ * positions, for categories such as a family's joints), the series of points (each point with an optional error
+ * bar and label), an optional second y axis, vertical markers and horizontal levels. A renderer draws it;
+ * {@link #toCsv()} is its data, one row per point. Immutable.
  *
  * @param id      the file name stem ({@code fig3}): letters, digits and '-'
  * @param title   a one-line title
@@ -18,14 +19,19 @@ import java.util.Locale;
  * @param y2      the right y axis, or null for none
  * @param series  the series, in drawing order
  * @param markers vertical lines at given x values
+ * @param levels  horizontal lines at given values of the left y axis (targets, baselines)
  */
 public record Figure(String id, String title, String caption, Axis x, Axis y, Axis y2, List<Series> series,
-                     List<Marker> markers) {
+                     List<Marker> markers, List<Level> levels) {
 
     public Figure {
         checkId(id);
         series = List.copyOf(series);
         markers = List.copyOf(markers);
+        levels = List.copyOf(levels);
+        if (!y.categories().isEmpty() || (y2 != null && !y2.categories().isEmpty())) {
+            throw new IllegalArgumentException("figure " + id + ": only the x axis may have categories");
+        }
         for (Series s : series) {
             if (s.secondAxis() && y2 == null) {
                 throw new IllegalArgumentException("figure " + id + ": series " + s.name()
@@ -34,20 +40,49 @@ public record Figure(String id, String title, String caption, Axis x, Axis y, Ax
         }
     }
 
+    /** A figure without horizontal levels. */
+    public Figure(String id, String title, String caption, Axis x, Axis y, Axis y2, List<Series> series,
+                  List<Marker> markers) {
+        this(id, title, caption, x, y, y2, series, markers, List.of());
+    }
+
     static void checkId(String id) {
         if (id == null || !id.matches("[A-Za-z0-9][A-Za-z0-9-]*")) {
             throw new IllegalArgumentException("a report file id must be letters, digits and '-', got " + id);
         }
     }
 
-    /** An axis: its label and whether it is logarithmic. */
-    public record Axis(String label, boolean log) {
+    /**
+     * An axis: its label, whether it is logarithmic, and for a categorical axis the names of its integer positions
+     * 0, 1, ... (empty for a numeric axis); a categorical axis is linear, and its ticks are the names.
+     */
+    public record Axis(String label, boolean log, List<String> categories) {
+        public Axis {
+            categories = List.copyOf(categories);
+            if (log && !categories.isEmpty()) {
+                throw new IllegalArgumentException("axis " + label + ": a categorical axis cannot be logarithmic");
+            }
+        }
+
+        /** A numeric axis. */
+        public Axis(String label, boolean log) {
+            this(label, log, List.of());
+        }
+
         public static Axis linear(String label) {
             return new Axis(label, false);
         }
 
         public static Axis log(String label) {
             return new Axis(label, true);
+        }
+
+        /** An axis whose positions 0, 1, ... are named {@code categories}, in order. */
+        public static Axis categorical(String label, List<String> categories) {
+            if (categories.isEmpty()) {
+                throw new IllegalArgumentException("axis " + label + ": a categorical axis needs a category");
+            }
+            return new Axis(label, false, categories);
         }
     }
 
@@ -104,6 +139,10 @@ public record Figure(String id, String title, String caption, Axis x, Axis y, Ax
     public record Marker(double x, String label) {
     }
 
+    /** A horizontal line at {@code y} on the left y axis, labelled: a target or a baseline. */
+    public record Level(double y, String label) {
+    }
+
     /** The number of series drawn on either axis. */
     public int seriesCount() {
         return series.size();
@@ -111,8 +150,9 @@ public record Figure(String id, String title, String caption, Axis x, Axis y, Ax
 
     /**
      * The plotted data as CSV: {@code series,axis,x,y,y_error,label}, one row per point in series order, numbers
-     * written exactly; {@code axis} is {@code y} or {@code y2}. Markers follow as rows of series {@code marker}. A
-     * reference series' name is written as {@code paper: NAME}.
+     * written exactly; {@code axis} is {@code y} or {@code y2}. Markers follow as rows of series {@code marker}
+     * ({@code marker,x,X,,,label}), then levels ({@code marker,y,,Y,,label}), then a categorical x axis's names
+     * ({@code category,x,X,,,name}, X the position). A reference series' name is written as {@code paper: NAME}.
      */
     public String toCsv() {
         StringBuilder sb = new StringBuilder("series,axis,x,y,y_error,label\n");
@@ -125,6 +165,13 @@ public record Figure(String id, String title, String caption, Axis x, Axis y, Ax
         }
         for (Marker m : markers) {
             sb.append("marker,x,").append(num(m.x())).append(",,,").append(Table.csvField(m.label())).append('\n');
+        }
+        for (Level l : levels) {
+            sb.append("marker,y,,").append(num(l.y())).append(",,").append(Table.csvField(l.label())).append('\n');
+        }
+        for (int i = 0; i < x.categories().size(); i++) {
+            sb.append("category,x,").append(num(i)).append(",,,").append(Table.csvField(x.categories().get(i)))
+                    .append('\n');
         }
         return sb.toString();
     }

@@ -54,7 +54,7 @@ final class PositionFigures {
             markers.add(new Figure.Marker(cone.radiusDeg(), "boundary (" + Figure.degrees(cone.radiusDeg()) + ")"));
             boundary = " The vertical line marks the cone's boundary, its radius.";
         }
-        String values = c.label(s.keys());
+        String values = s.label(c);
         return new Figure("fig5-" + cell.id(), "Fig. 5: error against position, cell " + cell.id()
                 + (s.keys().isEmpty() ? "" : " (" + values + ")"),
                 String.format(Locale.ROOT, "The paper's Fig. 5 from evojoint's run %s (repeat %d, the first complete"

@@ -1,6 +1,9 @@
 package org.evojoint.report;
 
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
+import java.util.stream.Stream;
 
 /**
  * A sweep's report, independent of how it is written: a title, an introduction, its tables and its figures.
@@ -19,6 +22,13 @@ public record Report(String title, String introduction, int completeCells, int t
     public Report {
         tables = List.copyOf(tables);
         figures = List.copyOf(figures);
+        // a table and a figure write ID.csv and ID.md alike: one id each, or one would overwrite the other
+        Set<String> ids = new HashSet<>();
+        for (String id : Stream.concat(tables.stream().map(Table::id), figures.stream().map(Figure::id)).toList()) {
+            if (!ids.add(id)) {
+                throw new IllegalArgumentException("report: two tables or figures have the id " + id);
+            }
+        }
     }
 
     /**

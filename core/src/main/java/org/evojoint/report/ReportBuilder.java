@@ -18,8 +18,12 @@ import org.evojoint.report.SweepResults.Combination;
  *   <li>{@code constraint.radiusDeg} varied: Figs. 3 and 4, one series per combination of the other varied values
  *       ({@link RadiusFigures});</li>
  *   <li>{@code constraint.radiusDeg} and {@code dataset.hemisphere} varied, the latter over {@code as-sampled} and
- *       {@code canonical}: Figs. 9 to 11 and their table ({@link AmbiguityFigures}).</li>
+ *       {@code canonical}: Figs. 9 to 11 and their table ({@link AmbiguityFigures});</li>
+ *   <li>a labelled entry (a family's joints, or any entry with {@code labels}): the family table and figure
+ *       ({@link FamilyReport}); with other entries varied beside it, the ablation table and figure
+ *       ({@link AblationReport}).</li>
  * </ul>
+ * Wherever values are shown, a labelled entry's are shown by their labels ({@link SweepResults#shown}).
  */
 public final class ReportBuilder {
 
@@ -60,6 +64,15 @@ public final class ReportBuilder {
                 }
             }
         }
+        FamilyCells family = FamilyCells.of(sweep);
+        if (family != null) {
+            tables.add(FamilyReport.table(family));
+            figures.add(FamilyReport.figure(family));
+            if (family.ablation()) {
+                tables.add(AblationReport.table(family));
+                figures.add(AblationReport.figure(family));
+            }
+        }
         figures.addAll(PositionFigures.of(sweep, combos.subList(0, Math.min(fig5Combinations, combos.size())), data));
         return new Report("Report: sweep " + (sweep.name().isEmpty() ? "(unnamed)" : sweep.name()),
                 introduction(sweep, combos), sweep.cells().size(), sweep.totalCells(), tables, figures);
@@ -85,7 +98,8 @@ public final class ReportBuilder {
                 s.cells().size(), s.totalCells(), combos.size(), totalCombos, s.repeats(),
                 s.cells().size() < s.totalCells() ? " The sweep is still running or partly sharded: every figure"
                         + " is of the complete cells only, and says how many repeats each point has." : "",
-                s.keys().isEmpty() ? "none (one experiment repeated)" : "`" + String.join("`, `", s.keys()) + "`"));
+                s.keys().isEmpty() ? "none (one experiment repeated)" : "`" + String.join("`, `", s.keys()) + "`"
+                        + (s.labelled() ? " (labelled: " + labelled(s) + ")" : "")));
         sb.append("Every figure is evojoint's, from this sweep's cells (test split, best network of each run), unless"
                 + " a row or series says it is the paper's (Jenkins and Angel, Tables II and III, quoted as printed;"
                 + " the paper's figures are images whose values its text does not give). Means carry their spread"
@@ -93,19 +107,28 @@ public final class ReportBuilder {
         return sb.toString();
     }
 
+    /** {@code `joint` for `limb`, `constraint`}: which keys' values the report names by labels, entry by entry. */
+    static String labelled(SweepResults s) {
+        List<String> parts = new ArrayList<>();
+        for (SweepEntry e : s.entries()) {
+            if (e.labelled()) {
+                parts.add("`" + e.name() + "` for `" + String.join("`, `", e.keys()) + "`");
+            }
+        }
+        return String.join("; ", parts);
+    }
+
     /** The per-cell table. */
     static Table cellTable(SweepResults s) {
         List<String> cols = new ArrayList<>(List.of("id"));
-        cols.addAll(s.keys());
+        cols.addAll(s.columns());
         cols.addAll(List.of("repeat", "dataset seed", "evolution seed", "test MSE", "hidden nodes", "links",
                 "epochs trained", "epoch budget", "endpoint error", "4-D distance", "endpoint error (raw)",
                 "4-D distance (raw)", "validity accuracy"));
         List<List<Table.Cell>> rows = new ArrayList<>();
         for (CellResult c : s.cells()) {
             List<Table.Cell> r = new ArrayList<>(List.of(Table.text(c.id())));
-            for (int k = 0; k < s.keys().size(); k++) {
-                r.add(Table.text(c.label(k)));
-            }
+            s.shown(c).forEach(v -> r.add(Table.text(v)));
             CellSummary m = c.summary();
             r.addAll(List.of(Table.number(c.repeat()), Table.text(Long.toString(c.datasetSeed())),
                     Table.text(Long.toString(c.evolutionSeed())), Table.number(m.testMse()),
@@ -119,13 +142,13 @@ public final class ReportBuilder {
                 + " JSON), seeds and the best network's figures on the test split, from its `summary.json`. Endpoint"
                 + " error: the paper's Pythagorean error of section 3.1, between the limb endpoints; 4-D distance:"
                 + " between the ideal and the network's quaternion (Fig. 5's caption); normalised output unless"
-                + " marked raw (docs/datasets.md#metrics).", cols, rows);
+                + " marked raw (docs/datasets.md#metrics)." + labelNote(s), cols, rows);
     }
 
     /** The per-combination table in Table III's shape, with the paper's rows. */
     static Table tableThree(SweepResults s, List<Combination> combos) {
         List<String> cols = new ArrayList<>(List.of("source"));
-        cols.addAll(s.keys());
+        cols.addAll(s.columns());
         cols.add("runs");
         for (String f : List.of("test MSE", "hidden nodes", "endpoint error", "4-D distance")) {
             for (String st : List.of("min", "max", "mean", "sd")) {
@@ -145,9 +168,7 @@ public final class ReportBuilder {
         for (int i = 0; i < combos.size(); i++) {
             Combination c = combos.get(i);
             List<Table.Cell> r = new ArrayList<>(List.of(Table.text("evojoint")));
-            for (int k = 0; k < s.keys().size(); k++) {
-                r.add(Table.text(c.first().label(k)));
-            }
+            s.shown(c.first()).forEach(v -> r.add(Table.text(v)));
             r.add(Table.number(c.cells().size()));
             for (Stats st : List.of(Stats.of(c.cells(), x -> x.summary().testMse()),
                     Stats.of(c.cells(), x -> x.summary().hidden()),
@@ -158,10 +179,10 @@ public final class ReportBuilder {
             }
             rows.add(r);
             if (i == lastCone) {
-                rows.add(paperRow(PaperValues.TABLE3_REGULAR, s.keys().size()));
+                rows.add(paperRow(PaperValues.TABLE3_REGULAR, s.columns().size()));
             }
             if (i == lastPolygon) {
-                rows.add(paperRow(PaperValues.TABLE3_IRREGULAR, s.keys().size()));
+                rows.add(paperRow(PaperValues.TABLE3_IRREGULAR, s.columns().size()));
             }
         }
         return new Table("table3", "Per combination, in Table III's shape", "Test split, best network of each"
@@ -171,7 +192,13 @@ public final class ReportBuilder {
                 + " 9.41E-03 is printed larger than its maximum); the paper gives one \"Avg. Pythag. Error\", shown"
                 + " here as its endpoint error (section 3.1's definition), and no 4-D distance. The paper's"
                 + " constraints, radius and polygon are not given, so the rows are not like for like"
-                + " (docs/results.md).", cols, rows);
+                + " (docs/results.md)." + labelNote(s), cols, rows);
+    }
+
+    /** For a labelled sweep, a sentence saying that labelled values are shown by their labels; else nothing. */
+    static String labelNote(SweepResults s) {
+        return s.labelled() ? " Labelled values are shown by their labels: " + labelled(s) + " (the values"
+                + " themselves are in the sweep's `cells.csv`)." : "";
     }
 
     private static ConstraintConfig.Shape shape(Combination c) {
@@ -198,15 +225,12 @@ public final class ReportBuilder {
         return r;
     }
 
-    /** {@code limb.axis="X"} for the values of {@code c} at the keys not in {@code except}; "" when none. */
+    /**
+     * {@code limb.axis="X"} (or {@code joint=p01-concave-9v-Y}) for the values of {@code c} at the keys not in
+     * {@code except} ({@link SweepResults#describe}); "" when none.
+     */
     static String restLabel(SweepResults s, CellResult c, List<String> except) {
-        StringBuilder sb = new StringBuilder();
-        for (int k = 0; k < s.keys().size(); k++) {
-            if (!except.contains(s.keys().get(k))) {
-                sb.append(sb.length() == 0 ? "" : ", ").append(s.keys().get(k)).append('=').append(c.label(k));
-            }
-        }
-        return sb.toString();
+        return s.describe(c, except);
     }
 
     /** "2 repeats" or "2 to 5 repeats" for the numbers of runs behind the points of a figure. */

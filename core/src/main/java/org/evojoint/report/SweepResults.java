@@ -3,6 +3,7 @@ package org.evojoint.report;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -20,7 +21,9 @@ import org.evojoint.io.Json;
  * The complete cells of a sweep directory (docs/sweeps.md), read from {@code sweep.json}, {@code cells.json} and
  * each cell's {@code config.json} and {@code summary.json}: all a report needs, so that it works on a reduced copy
  * holding only those files (and {@code best-net.json}, {@code generations.csv}, {@code cells.csv}). The varied
- * values are read as JSON, whatever the keys, and labelled by their compact JSON text.
+ * values are read as JSON, whatever the keys, and shown by their compact JSON text; the values of a labelled
+ * entry (a family's joints, or any entry that gives {@code labels}) by {@code name=label} instead
+ * ({@link #columns}, {@link #shown}, {@link #describe}).
  *
  * <p>A cell is complete when its {@code best-net.json} and its {@code summary.json} are there and the summary
  * records the cell's seeds (those of {@code cells.json}) and every generation of its configuration, the rule of
@@ -32,19 +35,24 @@ import org.evojoint.io.Json;
  * @param name        the sweep's name ({@code sweep.json})
  * @param description its description
  * @param keys        the varied keys, in the sweep's order
+ * @param entries     the entries of {@code sweep.json}'s {@code vary} those keys belong to, in order
  * @param repeats     repeats per combination
  * @param totalCells  cells of the sweep, complete or not
  * @param cells       the complete cells, in the sweep's order
  */
-public record SweepResults(Path dir, String name, String description, List<String> keys, int repeats,
-                           int totalCells, List<CellResult> cells) {
+public record SweepResults(Path dir, String name, String description, List<String> keys, List<SweepEntry> entries,
+                           int repeats, int totalCells, List<CellResult> cells) {
 
     public static final String SWEEP_FILE = "sweep.json";
     public static final String INDEX_FILE = "cells.json";
 
     public SweepResults {
         keys = List.copyOf(keys);
+        entries = List.copyOf(entries);
         cells = List.copyOf(cells);
+        if (!keys.equals(entries.stream().flatMap(e -> e.keys().stream()).toList())) {
+            throw new IllegalArgumentException("the entries' keys " + entries + " are not the keys " + keys);
+        }
     }
 
     /** Reads the sweep directory {@code dir}; refuses (one-line {@link InputFileException}) what is no sweep. */
@@ -67,21 +75,121 @@ public record SweepResults(Path dir, String name, String description, List<Strin
         for (JsonNode k : array(index, "keys", indexFile)) {
             keys.add(text(k, "keys[]", indexFile));
         }
+        List<SweepEntry> vary = SweepEntry.read(sweep, dir.resolve(SWEEP_FILE));
+        if (!keys.equals(vary.stream().flatMap(e -> e.keys().stream()).toList())) {
+            throw new InputFileException(dir, "sweep.json varies " + vary.stream().flatMap(e -> e.keys().stream())
+                    .toList() + " but cells.json lists the keys " + keys + "; they are not one sweep's files");
+        }
+        int repeats = index.path("repeats").asInt(1);
         List<JsonNode> entries = array(index, "cells", indexFile);
+        int combinations = vary.stream().mapToInt(SweepEntry::size).reduce(1, (a, b) -> a * b);
+        if (entries.size() != combinations * repeats) {
+            throw new InputFileException(indexFile, "lists " + entries.size() + " cells, but sweep.json's "
+                    + combinations + " combinations of " + repeats + " repeats make " + combinations * repeats);
+        }
         List<CellResult> complete = new ArrayList<>();
         for (int i = 0; i < entries.size(); i++) {
-            CellResult c = cell(dir, entries.get(i), i, keys, indexFile);
+            CellResult c = cell(dir, entries.get(i), i, keys, vary, indexFile);
             if (c != null) {
                 complete.add(c);
             }
         }
         return new SweepResults(dir, sweep.path("name").asText(""), sweep.path("description").asText(""), keys,
-                index.path("repeats").asInt(1), entries.size(), complete);
+                vary, repeats, entries.size(), complete);
     }
 
     /** Whether the sweep varies {@code key}. */
     public boolean varies(String key) {
         return keys.contains(key);
+    }
+
+    /** Whether any entry labels its values. */
+    public boolean labelled() {
+        return entries.stream().anyMatch(SweepEntry::labelled);
+    }
+
+    /**
+     * The entry whose labels name a family's joints: the first entry generated from a family, else the first
+     * labelled entry; -1 when no entry is labelled.
+     */
+    public int familyEntry() {
+        for (int e = 0; e < entries.size(); e++) {
+            if (entries.get(e).family() && entries.get(e).labelled()) {
+                return e;
+            }
+        }
+        for (int e = 0; e < entries.size(); e++) {
+            if (entries.get(e).labelled()) {
+                return e;
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * The columns the varied values are shown in, entry by entry: a labelled entry's name ({@code joint}), each
+     * key of any other entry; the varied keys themselves when no entry is labelled.
+     */
+    public List<String> columns() {
+        List<String> out = new ArrayList<>();
+        for (SweepEntry e : entries) {
+            if (e.labelled()) {
+                out.add(e.name());
+            } else {
+                out.addAll(e.keys());
+            }
+        }
+        return out;
+    }
+
+    /** {@code c}'s values under {@link #columns}: a labelled entry's label, any other value's compact JSON. */
+    public List<String> shown(CellResult c) {
+        List<String> out = new ArrayList<>();
+        int k = 0;
+        for (int e = 0; e < entries.size(); e++) {
+            SweepEntry entry = entries.get(e);
+            if (entry.labelled()) {
+                out.add(entry.labels().get(c.picks().get(e)));
+                k += entry.keys().size();
+            } else {
+                for (int m = 0; m < entry.keys().size(); m++) {
+                    out.add(c.label(k++));
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * {@code joint=p01-concave-9v-Y, evolution.lamarckian=true}: {@code c}'s values at the varied keys not in
+     * {@code except}, as {@link #shown} gives them, each after its column; a labelled entry with a key in
+     * {@code except} shows its other keys' values as JSON. Empty when nothing is left.
+     */
+    public String describe(CellResult c, Collection<String> except) {
+        StringBuilder sb = new StringBuilder();
+        int k = 0;
+        for (int e = 0; e < entries.size(); e++) {
+            SweepEntry entry = entries.get(e);
+            boolean whole = entry.keys().stream().noneMatch(except::contains);
+            if (entry.labelled() && whole) {
+                sb.append(sb.length() == 0 ? "" : ", ").append(entry.name()).append('=')
+                        .append(entry.labels().get(c.picks().get(e)));
+                k += entry.keys().size();
+                continue;
+            }
+            for (String key : entry.keys()) {
+                if (!except.contains(key)) {
+                    sb.append(sb.length() == 0 ? "" : ", ").append(key).append('=').append(c.label(k));
+                }
+                k++;
+            }
+        }
+        return sb.toString();
+    }
+
+    /** {@code constraint.radiusDeg=20, joint=p01-concave-9v-Y} for a combination, or {@code base} when nothing varies. */
+    public String label(Combination c) {
+        return keys.isEmpty() ? "base" : describe(c.first(), List.of());
     }
 
     /** The complete cells grouped by combination, in the sweep's order. */
@@ -96,7 +204,8 @@ public record SweepResults(Path dir, String name, String description, List<Strin
     }
 
     /** The complete cells of the index entry {@code e}, or null when it is not complete. */
-    private static CellResult cell(Path dir, JsonNode e, int i, List<String> keys, Path indexFile) {
+    private static CellResult cell(Path dir, JsonNode e, int i, List<String> keys, List<SweepEntry> vary,
+                                   Path indexFile) {
         String where = "cells[" + i + "].";
         String id = text(e.get("id"), where + "id", indexFile);
         String rel = text(e.get("dir"), where + "dir", indexFile);
@@ -127,8 +236,20 @@ public record SweepResults(Path dir, String name, String description, List<Strin
                 || summary.generations() != config.evolution().generations()) {
             return null; // the summary of an earlier run of this directory: the cell is being run again
         }
-        return new CellResult(id, e.path("index").asInt(i), e.path("combination").asInt(), e.path("repeat").asInt(),
-                vs, dataSeed, evoSeed, run, config, summary);
+        int combination = e.path("combination").asInt();
+        return new CellResult(id, e.path("index").asInt(i), combination, e.path("repeat").asInt(), vs,
+                picks(vary, combination), dataSeed, evoSeed, run, config, summary);
+    }
+
+    /** Which value of each entry combination {@code c} takes: nested loops, the last entry changing fastest. */
+    private static List<Integer> picks(List<SweepEntry> vary, int c) {
+        Integer[] picks = new Integer[vary.size()];
+        int rest = c;
+        for (int e = picks.length - 1; e >= 0; e--) {
+            picks[e] = rest % vary.get(e).size();
+            rest /= vary.get(e).size();
+        }
+        return List.of(picks);
     }
 
     private static List<JsonNode> array(JsonNode o, String key, Path file) {
@@ -165,18 +286,6 @@ public record SweepResults(Path dir, String name, String description, List<Strin
         /** The first complete cell: its values are the combination's. */
         public CellResult first() {
             return cells.get(0);
-        }
-
-        /** {@code constraint.radiusDeg=20, limb.axis="X"}, or {@code base} for a sweep that varies nothing. */
-        public String label(List<String> keys) {
-            if (keys.isEmpty()) {
-                return "base";
-            }
-            StringBuilder sb = new StringBuilder();
-            for (int k = 0; k < keys.size(); k++) {
-                sb.append(k == 0 ? "" : ", ").append(keys.get(k)).append('=').append(first().label(k));
-            }
-            return sb.toString();
         }
     }
 }

@@ -17,6 +17,7 @@ import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.LogAxis;
 import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.axis.NumberTickUnit;
+import org.jfree.chart.axis.SymbolAxis;
 import org.jfree.chart.axis.TickUnits;
 import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.labels.XYItemLabelGenerator;
@@ -32,8 +33,9 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
 
 /**
  * Turns a report {@link Figure} into a JFreeChart chart: an XY plot, the x axis and one or two y axes (linear or
- * logarithmic), each axis's series in one dataset drawn by an error-bar renderer (lines and points, or points
- * only), point labels, and vertical markers. A reference series (the paper's values) is drawn grey and dotted with
+ * logarithmic; a categorical x axis as JFreeChart's {@code SymbolAxis}, its positions named), each axis's series in
+ * one dataset drawn by an error-bar renderer (lines and points, or points only), point labels, vertical markers
+ * and horizontal levels. A reference series (the paper's values) is drawn grey and dotted with
  * open points, and its legend entry starts with "paper: ". Colours come from one fixed palette in series order, so that the same
  * figure always draws the same picture, and a series keeps its colour whichever axis it is on.
  *
@@ -73,16 +75,28 @@ final class Charts {
         for (int i = 0; i < plot.getRangeAxisCount(); i++) {
             widenFlat(plot, plot.getRangeAxis(i));
         }
-        widenFlat(plot, plot.getDomainAxis());
+        if (f.x().categories().isEmpty()) {
+            widenFlat(plot, plot.getDomainAxis());
+        }
         for (Figure.Marker m : f.markers()) {
-            ValueMarker vm = new ValueMarker(m.x(), Color.DARK_GRAY, new BasicStroke(1.2f, BasicStroke.CAP_BUTT,
-                    BasicStroke.JOIN_MITER, 10, new float[] {6, 4}, 0));
-            vm.setLabel(m.label());
-            vm.setLabelFont(FONT);
+            ValueMarker vm = marker(m.x(), m.label());
             vm.setLabelAnchor(RectangleAnchor.TOP_RIGHT);
             vm.setLabelTextAnchor(TextAnchor.TOP_LEFT);
             plot.addDomainMarker(vm);
         }
+        List<Figure.Level> levels = new java.util.ArrayList<>(f.levels());
+        levels.sort(java.util.Comparator.comparingDouble(l -> -l.y()));
+        for (int i = 0; i < levels.size(); i++) {
+            Figure.Level l = levels.get(i);
+            ValueMarker vm = marker(l.y(), l.label());
+            // labels above their lines, from the highest down at the right and the left end in turn, so that
+            // two close levels do not write over each other
+            vm.setLabelAnchor(i % 2 == 0 ? RectangleAnchor.TOP_RIGHT : RectangleAnchor.TOP_LEFT);
+            vm.setLabelTextAnchor(i % 2 == 0 ? TextAnchor.BOTTOM_RIGHT : TextAnchor.BOTTOM_LEFT);
+            vm.setLabelBackgroundColor(new Color(255, 255, 255, 200));
+            plot.addRangeMarker(vm);
+        }
+        includeLevels(plot, f);
         JFreeChart chart = new JFreeChart(f.title(), new Font(Font.SANS_SERIF, Font.BOLD, 14), plot, true);
         chart.setBackgroundPaint(Color.WHITE);
         chart.getLegend().setItemFont(FONT);
@@ -106,9 +120,50 @@ final class Charts {
         }
     }
 
+    /**
+     * Widens the left axis to show every level: JFreeChart ranges an axis over its data alone, so a target far
+     * below the points (a family's errors ten times the target's) would not be drawn.
+     */
+    private static void includeLevels(XYPlot plot, Figure f) {
+        ValueAxis axis = plot.getRangeAxis(0);
+        if (f.levels().isEmpty() || !(axis instanceof NumberAxis)) {
+            return;
+        }
+        org.jfree.data.Range r = axis.getRange();
+        double lo = r.getLowerBound(), hi = r.getUpperBound();
+        for (Figure.Level l : f.levels()) {
+            lo = Math.min(lo, l.y());
+            hi = Math.max(hi, l.y());
+        }
+        if (lo < r.getLowerBound() || hi > r.getUpperBound()) {
+            double margin = (hi - lo) * 0.05;
+            // no negative range below levels and data that are all positive (errors)
+            double low = lo < r.getLowerBound() ? lo >= 0 ? Math.max(0, lo - margin) : lo - margin : lo;
+            axis.setRange(low, hi > r.getUpperBound() ? hi + margin : hi);
+        }
+    }
+
+    /** A dashed dark-grey line at {@code value}, labelled: a vertical marker or a horizontal level. */
+    private static ValueMarker marker(double value, String label) {
+        ValueMarker vm = new ValueMarker(value, Color.DARK_GRAY, new BasicStroke(1.2f, BasicStroke.CAP_BUTT,
+                BasicStroke.JOIN_MITER, 10, new float[] {6, 4}, 0));
+        vm.setLabel(label);
+        vm.setLabelFont(FONT);
+        return vm;
+    }
+
     private static ValueAxis axis(Figure.Axis a) {
         ValueAxis axis;
-        if (a.log()) {
+        if (!a.categories().isEmpty()) {
+            // integer positions named by the categories, every one shown; long names turned upright so that
+            // a family's 25 joint names fit side by side
+            SymbolAxis c = new SymbolAxis(a.label(), a.categories().toArray(new String[0]));
+            c.setGridBandsVisible(false);
+            int chars = a.categories().stream().mapToInt(String::length).sum();
+            c.setVerticalTickLabels(chars > 60);
+            c.setTickLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
+            axis = c;
+        } else if (a.log()) {
             LogAxis log = new LogAxis(a.label());
             log.setSmallestValue(1e-12);
             // ticks as 2.51E-4 rather than powers with fractional exponents; Locale.ROOT, whatever the machine's
