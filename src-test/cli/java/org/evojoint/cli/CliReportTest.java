@@ -160,6 +160,53 @@ class CliReportTest {
         }
     }
 
+    /**
+     * SHA-256 of each Markdown and CSV file of the tiny report as evojoint wrote it before labels and families
+     * were reported (commit 29e0632): a sweep without labels keeps its report byte for byte.
+     */
+    static final String BEFORE_FAMILIES = """
+            amb.csv 97aec8fb138e22f027f34a54f7840da4e927522479e7fab19b3335baf407bcec
+            amb.md 5f7645a9e4e1c1bceddd1e9e5d9672d4a8918be94513a3047732000621e94fad
+            cells.csv 5cde93cee193d873eed57494703792850f86668d52ee8d0bff3acf9398843f82
+            cells.md 63fe7b46d5f24d172298afb4481d55c098450c8fbdc433db602ed0c008d4ad4e
+            fig10.csv c9eca6dc4a36963eebf97c2cd34a8453d4787417dca070dba219e535ce46e11d
+            fig10.md 3cb31f3ab00e860fd64e4fca95df0f32bc217ce6cf1bd8b84b59b4ad256bb8b0
+            fig11.csv c156a215da000f060aba2a43742a2c3ee78a0e76cdccb4a8adcd557f8f8ff763
+            fig11.md 8c13814208df7e11b23e6005fd51fc3badcec925afa8b364efe695c66d38d57b
+            fig3.csv 1b44ab592643bfac02007100d3efcfea7919d98c88e42d5a9598e35d29ea4e35
+            fig3.md b738e06cd6af7e84ceb4c149bfb9a86c4ffbe86f3c215739f36fc658309bc8dc
+            fig4.csv d013d09356d93e5d607cce8ece5e6cfc90757e26d51f1331f7f0bbc4d335dc60
+            fig4.md 63653e1839023eb5ba79dd072786a3d2cc6d86c1cb719c799d63de4c8a5edbc4
+            fig5-0000.csv ffc87e47a90fa21eed980bea6f714ba68fcfd625581e0fd297ad7f1102b6ae26
+            fig5-0000.md db09edb416322b41cbab0dfbf33e121f7498922d98a8ef54d0cbfe4ecaf314ea
+            fig5-0002.csv feade601b2486ab8d67fe5d536fac0985460f61e169fab187860cb7553efb3be
+            fig5-0002.md ec30573588b649a086f818f8173f3b8eafc4e1d03761136c851704f90d7f99c1
+            fig5-0004.csv 10def598770410a4d79df571918e1aa0a8adf9d4fdaa1c9952807a7c09e45034
+            fig5-0004.md 147704cef11f2bb28f91e3ba9b7551361e01187babd3942b8564be32b1f50b3a
+            fig5-0006.csv 067c2f3a57a70d7733a0b4318bdfbffc09b2d2d18545a9b4ed6820190e426071
+            fig5-0006.md 420a2d1e89a152b76b9e6b764cb47194ca28bda7ec0f68eaba2d57733b3e70d9
+            fig9.csv 217c046edf38a08daa432543e7ab6859cbe3820c091f95db73aee897fd3b6bd5
+            fig9.md acc431cf525237fff954f2cdb2373a3b1ffa16cf00c1616ab0b98b4ab440083d
+            index.md 60b6fcc356489e76a87241ae60e5f9c6c08d045e223c58fdf1da31cc9a3a3967
+            table3.csv 81b5059f2d927e8a3a5ed26e39af5960f6018083d550905062c4977856810342
+            table3.md 4a4d890ca02149aa0a041bcc3df59b2914b152fbab8ee6a897938c915e79ff9b
+            """;
+
+    @Test
+    void aSweepWithoutLabelsGetsTheReportItGotBeforeFamiliesWereReported() throws Exception {
+        Map<String, String> expected = new TreeMap<>();
+        BEFORE_FAMILIES.lines().map(String::strip).filter(l -> !l.isEmpty())
+                .forEach(l -> expected.put(l.substring(0, l.indexOf(' ')), l.substring(l.indexOf(' ') + 1)));
+        Map<String, String> actual = new TreeMap<>();
+        java.security.MessageDigest sha = java.security.MessageDigest.getInstance("SHA-256");
+        for (Map.Entry<String, byte[]> f : files(report).entrySet()) {
+            if (f.getKey().endsWith(".md") || f.getKey().endsWith(".csv")) {
+                actual.put(f.getKey(), java.util.HexFormat.of().formatHex(sha.digest(f.getValue())));
+            }
+        }
+        assertThat(actual).isEqualTo(expected).hasSize(25);
+    }
+
     @Test
     void aReducedCopyGivesTheSameBytesAndSoDoesASecondRun(@TempDir Path dir) throws IOException {
         Path reduced = dir.resolve("reduced");

@@ -47,6 +47,32 @@ class ReportFilesTest {
     }
 
     @Test
+    void aCategoricalAxisNamesItsPositionsAndTheLevelsAreInRange() {
+        Figure f = new Figure("cats", "Categories", "Per joint.", Figure.Axis.categorical("joint",
+                List.of("p01-a", "c01-b")), Figure.Axis.linear("error"), null, List.of(new Figure.Series("cones",
+                false, Figure.Style.SCATTER, List.of(new Figure.Point(1, 0.4, 0.05, ""))), new Figure.Series(
+                "polygons", false, Figure.Style.SCATTER, List.of(Figure.Point.of(0, 0.3)))), List.of(),
+                List.of(new Figure.Level(0.01, "target, cones"), new Figure.Level(0.022, "target, polygons")));
+        org.jfree.chart.plot.XYPlot plot = Charts.chart(f).getXYPlot();
+        assertThat(plot.getDomainAxis()).isInstanceOf(org.jfree.chart.axis.SymbolAxis.class);
+        assertThat(plot.getRangeAxis().getRange().contains(0.01)).isTrue();
+        assertThat(plot.getRangeAxis().getLowerBound()).isGreaterThanOrEqualTo(0);
+        String svg = text(ReportFiles.render(new Report("R", "", 1, 1, List.of(), List.of(f)), List.of("svg")),
+                "cats.svg");
+        assertThat(svg).contains(">p01-a<", ">c01-b<", ">target, cones<", ">target, polygons<", ">cones<",
+                ">polygons<");
+        assertThat(f.toCsv()).endsWith("marker,y,,0.01,,\"target, cones\"\nmarker,y,,0.022,,\"target, polygons\"\n"
+                + "category,x,0.0,,,p01-a\ncategory,x,1.0,,,c01-b\n");
+    }
+
+    @Test
+    void aTableAndAFigureOfOneIdAreRefused() {
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> new Report("R", "", 1, 1, List.of(new Table(
+                "fig1", "T", "", List.of("a"), List.of())), List.of(FIGURE)))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("fig1");
+    }
+
+    @Test
     void everyFileOnceAndTheIndexLast() {
         Map<String, byte[]> files = ReportFiles.render(REPORT, List.of("png", "svg"));
         assertThat(files.keySet()).containsExactly("t1.csv", "t1.md", "fig1.csv", "fig1.png", "fig1.svg", "fig1.md",
