@@ -17,12 +17,16 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
-/** {@code evojoint report SWEEP_DIR}: the paper's tables and figures from a sweep's complete cells. */
+/**
+ * {@code evojoint report SWEEP_DIR}: the paper's tables and figures from a sweep's complete cells, and a family's
+ * and an ablation's.
+ */
 @Command(name = "report", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Write the tables (CSV, Markdown) and plots (PNG, SVG, and each plot's data as CSV) of a"
                 + " sweep directory's complete cells, and index.md showing them: the per-cell table, Table III's"
-                + " shape per combination, Table II, Figs. 3, 4, 5 and 9 to 11 as the sweep's varied keys call for"
-                + " (see docs/reports.md).")
+                + " shape per combination, Table II, Figs. 3, 4, 5 and 9 to 11 as the sweep's varied keys call for,"
+                + " and for a sweep over a family (a labelled entry) the family table and figure, with the"
+                + " ablation table and figure when other keys vary beside it (see docs/reports.md).")
 final class ReportCommand implements Callable<Integer> {
 
     @Spec
