@@ -1,8 +1,10 @@
 package org.evojoint.report;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -12,6 +14,7 @@ import java.util.Map;
 import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.evolution.RunControl;
+import org.evojoint.io.InputFileException;
 import org.evojoint.io.Json;
 import org.evojoint.sweep.Shard;
 import org.evojoint.sweep.Sweep;
@@ -333,6 +336,28 @@ class FamilyReportTest {
                 .isEqualTo(ReportBuilderTest.number(full, row(full, "inheritance", "darwinian", "kind", kind),
                         "runs") - 1);
         assertThat(r.introduction()).contains("**Cells reported: 11 of 12 complete**");
+    }
+
+    @Test
+    void aSweepJsonAndCellsJsonOfDifferentSweepsAreRefusedInOneLine(@TempDir Path dir) throws Exception {
+        Path mixed = Files.createDirectories(dir.resolve("mixed"));
+        Files.copy(ablation.resolve("sweep.json"), mixed.resolve("sweep.json"));
+        Files.copy(family.resolve("cells.json"), mixed.resolve("cells.json"));
+        assertThatThrownBy(() -> SweepResults.read(mixed)).isInstanceOf(InputFileException.class)
+                .hasMessage(mixed + ": sweep.json varies [limb, constraint, evolution.lamarckian] but cells.json lists"
+                        + " the keys [limb, constraint]; they are not one sweep's files");
+        Path counted = Files.createDirectories(dir.resolve("counted"));
+        Files.copy(family.resolve("sweep.json"), counted.resolve("sweep.json"));
+        Files.writeString(counted.resolve("cells.json"), Files.readString(family.resolve("cells.json"))
+                .replace("\"repeats\" : 2", "\"repeats\" : 3"));
+        assertThatThrownBy(() -> SweepResults.read(counted)).isInstanceOf(InputFileException.class)
+                .hasMessage(counted.resolve("cells.json") + ": lists 6 cells, but sweep.json's 3 combinations of 3"
+                        + " repeats make 9");
+        Path unkeyed = Files.createDirectories(dir.resolve("unkeyed"));
+        Files.writeString(unkeyed.resolve("sweep.json"), "{\"vary\": [{\"values\": [1]}]}");
+        Files.copy(family.resolve("cells.json"), unkeyed.resolve("cells.json"));
+        assertThatThrownBy(() -> SweepResults.read(unkeyed)).isInstanceOf(InputFileException.class)
+                .hasMessage(unkeyed.resolve("sweep.json") + ": vary[0]: must name its keys and list its values");
     }
 
     @Test
