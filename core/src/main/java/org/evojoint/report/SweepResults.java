@@ -187,7 +187,10 @@ public record SweepResults(Path dir, String name, String description, List<Strin
         return sb.toString();
     }
 
-    /** {@code constraint.radiusDeg=20, joint=p01-concave-9v-Y} for a combination, or {@code base} when nothing varies. */
+    /**
+     * {@code constraint.radiusDeg=20, joint=p01-concave-9v-Y} for a combination, or {@code base} when nothing
+     * varies.
+     */
     public String label(Combination c) {
         return keys.isEmpty() ? "base" : describe(c.first(), List.of());
     }
