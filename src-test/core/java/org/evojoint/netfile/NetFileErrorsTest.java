@@ -56,6 +56,11 @@ class NetFileErrorsTest {
         ((ArrayNode) doc.get("links")).addObject().put("from", from).put("to", to).put("weight", weight);
     }
 
+    /** Adds {@code io.deadZone} to {@code doc} and returns that object. */
+    private static ObjectNode deadZone(ObjectNode doc, double start, double end) {
+        return ((ObjectNode) doc.get("io")).putObject("deadZone").put("startDeg", start).put("endDeg", end);
+    }
+
     private static Arguments bad(String what, String fragment, Consumer<ObjectNode> change) {
         return Arguments.of(what, fragment, change);
     }
@@ -65,8 +70,22 @@ class NetFileErrorsTest {
                 bad("wrong format", "not an evojoint net file (\"format\" is \"evojoint-config\"",
                         d -> d.put("format", "evojoint-config")),
                 bad("no format", "\"format\" is missing", d -> d.remove("format")),
-                bad("version 4", "net format version 4 is not supported (this evojoint reads versions 1 to 3)",
-                        d -> d.put("version", 4)),
+                bad("version 5", "net format version 5 is not supported (this evojoint reads versions 1 to 4)",
+                        d -> d.put("version", 5)),
+                bad("a dead zone in a version-3 file", "io.deadZone: unknown key",
+                        d -> deadZone(d.put("version", 3), 1, 2)),
+                bad("a dead zone ending at its start", "io.deadZone: must have 0 <= startDeg < endDeg <= 180, got"
+                        + " startDeg 2.0 and endDeg 2.0", d -> deadZone(d.put("version", 4), 2, 2)),
+                bad("a dead zone starting below 0", "io.deadZone: must have 0 <= startDeg < endDeg <= 180",
+                        d -> deadZone(d.put("version", 4), -1, 2)),
+                bad("a dead zone ending beyond 180", "io.deadZone: must have 0 <= startDeg < endDeg <= 180",
+                        d -> deadZone(d.put("version", 4), 1, 181)),
+                bad("a dead zone without its end", "io.deadZone.endDeg: ",
+                        d -> ((ObjectNode) d.put("version", 4).get("io")).putObject("deadZone").put("startDeg", 1)),
+                bad("a dead zone with an unknown key", "io.deadZone.widthDeg: unknown key",
+                        d -> deadZone(d.put("version", 4), 1, 2).put("widthDeg", 1)),
+                bad("a dead zone as a number", "io.deadZone: must be an object",
+                        d -> ((ObjectNode) d.put("version", 4).get("io")).put("deadZone", 3)),
                 bad("a target hemisphere in a version-2 file", "io.targetHemisphere: unknown key",
                         d -> ((ObjectNode) d.get("io")).put("targetHemisphere", "canonical")),
                 bad("an unknown target hemisphere",

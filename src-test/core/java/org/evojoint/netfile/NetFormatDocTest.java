@@ -18,6 +18,7 @@ import java.util.regex.Pattern;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.dataset.InputMode;
+import org.evojoint.metrics.DeadZone;
 import org.evojoint.network.Network;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -108,13 +109,22 @@ class NetFormatDocTest {
         }
         int n = 300;
         double[][] in = RandomNets.inputs(rnd, n);
+        int zoned = docs.size();
+        for (int d = 1; d < zoned; d += 3) { // dead zones from the 30th to the 70th percentile of a net's turns
+            NetFile nf = NetFile.fromJson(docs.get(d), Path.of("net.json"));
+            org.evojoint.correction.CorrectionComparison[] c = new org.evojoint.correction.CorrectionComparison[n];
+            new org.evojoint.correction.NetworkCorrector(nf).compare(in, n, c);
+            double[] turns = java.util.Arrays.stream(c).mapToDouble(x -> x.turnDeg()).toArray();
+            docs.add(nf.withDeadZone(new DeadZone(DeadZone.percentile(turns, 30), DeadZone.percentile(turns, 70)))
+                    .toJson());
+        }
         List<Path> files = new ArrayList<>();
         for (int d = 0; d < docs.size(); d++) {
             files.add(Files.writeString(dir.resolve("net" + d + ".json"), Json.write(docs.get(d))));
         }
         List<double[][]> python = python(script, files, in);
         int compared = 0, swingNets = 0;
-        double maxDiff = 0;
+        double maxDiff = 0, zonedDiff = 0;
         for (int d = 0; d < docs.size(); d++) {
             NetFile nf = NetFile.read(files.get(d));
             swingNets += nf.inputMode() == InputMode.SWING ? 1 : 0;
@@ -125,18 +135,37 @@ class NetFormatDocTest {
             double[][] corrected = new double[4][n];
             new org.evojoint.correction.NetworkCorrector(nf).correct(in, n, corrected);
             System.arraycopy(corrected, 0, java, 4, 4);
-            for (int c = 0; c < 8; c++) {
+            for (int c = 0; c < 8 && d < zoned; c++) {
                 for (int i = 0; i < n; i++) {
                     maxDiff = Math.max(maxDiff, Math.abs(java[c][i] - python.get(d)[c][i]));
                     compared++;
                 }
             }
+            if (d >= zoned) {
+                // the dead zone's sin, cos and atan2 are the platform's: the outputs agree bit for bit, the
+                // corrected orientations to rounding
+                for (int c = 0; c < 8; c++) {
+                    double[] p = python.get(d)[c];
+                    if (c < 4) {
+                        assertThat(p).as("net %d: raw output %d", d, c).isEqualTo(java[c]);
+                    } else {
+                        for (int i = 0; i < n; i++) {
+                            zonedDiff = Math.max(zonedDiff, Math.abs(java[c][i] - p[i]));
+                        }
+                    }
+                }
+                assertThat(zonedDiff).as("net %d (dead zone): Python and Java corrected orientations", d)
+                        .isLessThan(1e-13);
+                continue;
+            }
             assertThat(python.get(d)).as("net %d (%s mode): Python and Java raw outputs and corrected orientations"
                     + " (largest difference so far %s)", d, nf.inputMode().label(), maxDiff).isEqualTo(java);
         }
+        assertThat(docs.size() - zoned).as("nets with a dead zone").isGreaterThanOrEqualTo(10);
         assertThat(swingNets).as("nets in swing mode among %d", docs.size()).isBetween(3, docs.size() - 3);
         System.out.printf("net-format.md Python evaluator: %d outputs and corrections of %d nets (%d in swing mode),"
-                + " largest difference %s%n", compared, docs.size(), swingNets, maxDiff);
+                + " largest difference %s; %d more with a dead zone, corrected to %s%n", compared, zoned, swingNets,
+                maxDiff, docs.size() - zoned, zonedDiff);
     }
 
     @Test

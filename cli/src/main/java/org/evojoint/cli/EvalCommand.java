@@ -6,6 +6,8 @@ import java.util.EnumMap;
 import java.util.Map;
 import java.util.concurrent.Callable;
 
+import org.evojoint.correction.BoundaryJump;
+import org.evojoint.correction.NetworkCorrector;
 import org.evojoint.correction.TrainingDomain;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
@@ -15,8 +17,10 @@ import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
+import org.evojoint.metrics.DeadZone;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
+import org.evojoint.metrics.ValidTurns;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -55,12 +59,43 @@ final class EvalCommand implements Callable<Integer> {
     @Option(names = "--json", description = "Print the metrics as JSON, keyed by split.")
     boolean json;
 
+    @Option(names = "--no-dead-zone", description = "Evaluate the network without the dead zone of its file"
+            + " (io.deadZone, docs/valid-poses.md), as it was before calibration.")
+    boolean noDeadZone;
+
+    @Option(names = "--boundary-jump", description = "Also measure the largest and mean change of the corrected"
+            + " orientation between neighbouring orientations across the constraint's boundary, for the network and"
+            + " for the exact correction (docs/valid-poses.md).")
+    boolean boundaryJump;
+
+    @Option(names = "--jump-pairs", paramLabel = "N", defaultValue = "" + BoundaryJump.DEFAULT_DRAWS,
+            description = "Directions drawn for --boundary-jump (default: ${DEFAULT-VALUE}).")
+    int jumpDraws;
+
+    @Option(names = "--jump-delta", paramLabel = "DEG", defaultValue = "" + BoundaryJump.DEFAULT_DELTA_DEG,
+            description = "Distance of each orientation of a pair from the boundary, degrees (default:"
+                    + " ${DEFAULT-VALUE}).")
+    double jumpDeltaDeg;
+
+    @Option(names = "--jump-seed", paramLabel = "SEED", defaultValue = "1",
+            description = "Seed of the --boundary-jump directions (default: ${DEFAULT-VALUE}).")
+    long jumpSeed;
+
     @Override
     public Integer call() {
         if (!(thresholdDeg >= 0 && thresholdDeg <= 180)) {
             throw new CliException(ExitCodes.USAGE, "--threshold must be in [0, 180] degrees, got " + thresholdDeg);
         }
+        if (boundaryJump && jumpDraws < 1) {
+            throw new CliException(ExitCodes.USAGE, "--jump-pairs must be at least 1, got " + jumpDraws);
+        }
+        if (boundaryJump && !(jumpDeltaDeg > 0 && jumpDeltaDeg <= 5)) {
+            throw new CliException(ExitCodes.USAGE, "--jump-delta must be in (0, 5] degrees, got " + jumpDeltaDeg);
+        }
         NetFile nf = NetFile.read(net);
+        if (noDeadZone) {
+            nf = nf.withDeadZone(DeadZone.NONE);
+        }
         if (out != null) {
             Outputs.checkFile(out, force); // before reading a possibly large dataset
         }
@@ -81,6 +116,8 @@ final class EvalCommand implements Callable<Integer> {
         }
         Map<Split, double[][]> outputs = new EnumMap<>(Split.class);
         Map<Split, ErrorReport> reports = new EnumMap<>(Split.class);
+        Map<Split, ValidTurns> turns = new EnumMap<>(Split.class);
+        Map<Split, ErrorReport[]> byClass = new EnumMap<>(Split.class);
         TrainingDomain.Counter domain = TrainingDomain.of(nf).counter(nf.limbAxis());
         for (Split s : Split.values()) {
             PatternSet set = dataset.split(s);
@@ -91,7 +128,14 @@ final class EvalCommand implements Callable<Integer> {
                 double[][] o = nf.network().forward(fed, set.size());
                 outputs.put(s, o);
                 reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.targetHemisphere(), nf.inputMode(),
-                        nf.limbAxis(), thresholdDeg));
+                        nf.limbAxis(), thresholdDeg, nf.deadZone()));
+                byClass.put(s, new ErrorReport[] {
+                    Metrics.evaluateClass(set, o, false, nf.target(), nf.targetHemisphere(), nf.inputMode(),
+                            nf.limbAxis(), thresholdDeg, nf.deadZone()),
+                    Metrics.evaluateClass(set, o, true, nf.target(), nf.targetHemisphere(), nf.inputMode(),
+                            nf.limbAxis(), thresholdDeg, nf.deadZone())});
+                turns.put(s, ValidTurns.of(set, Metrics.turns(set, o, nf.target(), nf.inputMode(), nf.limbAxis(),
+                        nf.deadZone())));
                 double[][] in = set.inputs();
                 for (int i = 0; i < set.size(); i++) {
                     domain.add(in[0][i], in[1][i], in[2][i], in[3][i]);
@@ -109,11 +153,13 @@ final class EvalCommand implements Callable<Integer> {
         if (out != null) {
             NetOutputsCsv.write(out, file, outputs);
         }
+        BoundaryJump jump = boundaryJump ? BoundaryJump.measure(new NetworkCorrector(nf), jumpDraws, jumpDeltaDeg,
+                jumpSeed) : null;
         PrintWriter w = spec.commandLine().getOut();
         if (json) {
-            w.print(Json.write(EvalReport.json(reports)));
+            w.print(Json.write(EvalReport.json(reports, byClass, turns, jump)));
         } else {
-            EvalReport.print(w, "evaluation of " + net + " on " + data, nf, reports);
+            EvalReport.print(w, "evaluation of " + net + " on " + data, nf, reports, byClass, turns, jump);
             if (out != null) {
                 w.println("wrote " + out);
             }

@@ -7,16 +7,48 @@ import java.util.Map;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
+import org.evojoint.correction.BoundaryJump;
 import org.evojoint.dataset.Split;
 import org.evojoint.experiment.ErrorReportJson;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.Confusion;
 import org.evojoint.metrics.ErrorReport;
+import org.evojoint.metrics.ValidTurns;
 
 /** Text and JSON renderings of a network's metrics per split. */
 final class EvalReport {
 
     private EvalReport() {
+    }
+
+    /**
+     * {@link #print(PrintWriter, String, NetFile, Map)}, then the errors of the invalid and the valid patterns
+     * apart, the turns of the valid orientations per split, the
+     * dead zone applied (when the net has one) and the boundary jump (when measured, else null).
+     */
+    static void print(PrintWriter w, String title, NetFile nf, Map<Split, ErrorReport> reports,
+                      Map<Split, ErrorReport[]> byClass, Map<Split, ValidTurns> turns, BoundaryJump jump) {
+        print(w, title, nf, reports);
+        w.printf(Locale.ROOT, "  by class: invalid patterns, then valid ones%n");
+        w.printf(Locale.ROOT, "  %-10s %9s %13s %13s %13s %9s %13s %13s%n", "split", "invalid", "mean pyth",
+                "mean 4d", "mean ang deg", "valid", "mean pyth", "mean 4d");
+        byClass.forEach((s, r) -> w.printf(Locale.ROOT, "  %-10s %9d %13.6g %13.6g %13.6g %9d %13.6g %13.6g%n",
+                s.label(), r[0].patterns(), r[0].meanPythagorean(), r[0].meanDistance4d(), r[0].meanAngularDeg(),
+                r[1].patterns(), r[1].meanPythagorean(), r[1].meanDistance4d()));
+        w.printf(Locale.ROOT, "  turns of valid orientations, degrees%s%n", nf.deadZone().active()
+                ? String.format(Locale.ROOT, " (dead zone %s to %s deg applied)", plain(nf.deadZone().startDeg()),
+                        plain(nf.deadZone().endDeg()))
+                : "");
+        w.printf(Locale.ROOT, "  %-10s %9s %11s %11s %11s %11s %11s%n", "split", "valid", "median", "90th", "99th",
+                "max", "< " + plain(ValidTurns.SMALL_DEG));
+        turns.forEach((s, t) -> w.printf(Locale.ROOT, "  %-10s %9d %11.4g %11.4g %11.4g %11.4g %10.2f%%%n",
+                s.label(), t.count(), t.medianDeg(), t.p90Deg(), t.p99Deg(), t.maxDeg(), 100 * t.shareBelow()));
+        if (jump != null) {
+            w.printf(Locale.ROOT, "  boundary jump (%d pairs %s deg either side of the boundary, %d draws skipped):"
+                    + " network mean %.4g max %.4g deg, exact mean %.4g max %.4g deg%n", jump.pairs(),
+                    plain(jump.deltaDeg()), jump.skipped(), jump.meanNetDeg(), jump.maxNetDeg(), jump.meanExactDeg(),
+                    jump.maxExactDeg());
+        }
     }
 
     /** Two tables, errors and classification: one row each would not fit a terminal. */
@@ -57,6 +89,41 @@ final class EvalReport {
     /** 1 rather than 1.0, 0.25 as it is. */
     static String plain(double d) {
         return d == Math.rint(d) && Math.abs(d) < 1e15 ? Long.toString((long) d) : Double.toString(d);
+    }
+
+    /**
+     * {@link #json(Map)} with each split's {@code invalidPatterns} and {@code validPatterns} (the metrics of each
+     * class alone) and {@code validTurns} objects added, and with a top-level
+     * {@code boundaryJump} object when {@code jump} is not null.
+     */
+    static ObjectNode json(Map<Split, ErrorReport> reports, Map<Split, ErrorReport[]> byClass,
+                           Map<Split, ValidTurns> turns, BoundaryJump jump) {
+        ObjectNode o = json(reports);
+        byClass.forEach((s, r) -> {
+            ObjectNode split = (ObjectNode) o.get(s.label());
+            split.set("invalidPatterns", ErrorReportJson.of(r[0]));
+            split.set("validPatterns", ErrorReportJson.of(r[1]));
+        });
+        turns.forEach((s, t) -> {
+            ObjectNode v = ((ObjectNode) o.get(s.label())).putObject("validTurns");
+            v.put("count", t.count());
+            v.put("medianDeg", t.medianDeg());
+            v.put("p90Deg", t.p90Deg());
+            v.put("p99Deg", t.p99Deg());
+            v.put("maxDeg", t.maxDeg());
+            v.put("shareBelow025Deg", t.shareBelow());
+        });
+        if (jump != null) {
+            ObjectNode j = o.putObject("boundaryJump");
+            j.put("pairs", jump.pairs());
+            j.put("skipped", jump.skipped());
+            j.put("deltaDeg", jump.deltaDeg());
+            j.put("meanNetDeg", jump.meanNetDeg());
+            j.put("maxNetDeg", jump.maxNetDeg());
+            j.put("meanExactDeg", jump.meanExactDeg());
+            j.put("maxExactDeg", jump.maxExactDeg());
+        }
+        return o;
     }
 
     /** {@code {"train": {metrics}, "validation": ..., "test": ...}}, non-empty splits only. */

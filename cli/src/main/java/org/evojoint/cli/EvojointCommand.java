@@ -10,7 +10,7 @@ import picocli.CommandLine.Command;
         description = "Joint constraints learned by evolved-topology neural networks (GMLPs) in quaternion space.",
         subcommands = {DatasetCommand.class, PcaCommand.class, EvolveCommand.class, ResumeCommand.class,
             SweepCommand.class, MergeCommand.class, ReportCommand.class, FamilyCommand.class, TrainCommand.class,
-            EvalCommand.class, CorrectCommand.class, BenchCommand.class,
+            EvalCommand.class, CalibrateCommand.class, CorrectCommand.class, BenchCommand.class,
             CommandLine.HelpCommand.class},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {

@@ -7,6 +7,7 @@ import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.metrics.DeadZone;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.network.BatchKernel;
@@ -31,6 +32,10 @@ import org.evojoint.quaternion.Vec3;
  * for a net trained on the canonical sheet it is negated when its {@code w} is negative (the rotation is the same),
  * so that it is the quaternion the net was trained to point at; otherwise it is as the output gives it.
  *
+ * <p>A net with a dead zone ({@link NetFile#deadZone()}) has it applied to the unit output before anything else
+ * (both paths, {@link DeadZone#applyToOutput}): the corrections, turns and classifications here are those of the
+ * zoned output.
+ *
  * <p>Orientations must be unit quaternions (normalise them first: the network's correction is applied to
  * {@code q} as given). Not thread-safe: one corrector per thread; the net file is immutable and may be shared.
  */
@@ -47,6 +52,7 @@ public final class NetworkCorrector {
     private final Joint joint;
     private final double threshold;
     private final double thresholdDeg;
+    private final DeadZone zone;
     private final double[] o = new double[4];
     private final double[] s = new double[4];
     private final double[] corrected = new double[4];
@@ -74,6 +80,7 @@ public final class NetworkCorrector {
         this.joint = net.joint(); // built and validated once, not per orientation
         this.thresholdDeg = thresholdDeg;
         this.threshold = Math.toRadians(thresholdDeg);
+        this.zone = net.deadZone();
     }
 
     public NetFile net() {
@@ -94,7 +101,7 @@ public final class NetworkCorrector {
      */
     public void correct(double[][] q, int n, double[][] corrected) {
         forward(q, n);
-        if (target != TargetKind.CORRECTION) {
+        if (target != TargetKind.CORRECTION || zone.active()) {
             for (int i = 0; i < n; i++) {
                 apply(q, i);
                 for (int c = 0; c < 4; c++) {
@@ -165,6 +172,7 @@ public final class NetworkCorrector {
         mode.netInput(q.w(), q.x(), q.y(), q.z(), axis, s, 0);
         query.evaluate(s, 0, o, 0);
         Metrics.unitOrIdentity(o);
+        zone.applyToOutput(o, s[0], s[1], s[2], s[3], target);
         Metrics.networkCorrected(o, q.w(), q.x(), q.y(), q.z(), s[0], s[1], s[2], s[3], target, corrected);
         onSheet(corrected);
         return Quaternion.of(corrected, 0);
@@ -195,6 +203,7 @@ public final class NetworkCorrector {
             o[c] = raw[c][i];
         }
         Metrics.unitOrIdentity(o);
+        zone.applyToOutput(o, fed[0][i], fed[1][i], fed[2][i], fed[3][i], target);
         Metrics.networkCorrected(o, q[0][i], q[1][i], q[2][i], q[3][i], fed[0][i], fed[1][i], fed[2][i], fed[3][i],
                 target, corrected);
         onSheet(corrected);
@@ -213,6 +222,7 @@ public final class NetworkCorrector {
     private CorrectionComparison comparison(Quaternion q, Quaternion in, double[] r) {
         double[] u = r.clone();
         Metrics.unitOrIdentity(u);
+        zone.applyToOutput(u, in.w(), in.x(), in.y(), in.z(), target);
         double[] c = new double[4];
         Metrics.networkCorrected(u, q.w(), q.x(), q.y(), q.z(), in.w(), in.x(), in.y(), in.z(), target, c);
         onSheet(c);

@@ -129,6 +129,18 @@ public final class Metrics {
     public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target,
                                        TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
                                        double thresholdDeg) {
+        return evaluate(data, outputs, target, hemisphere, mode, limbAxis, thresholdDeg, DeadZone.NONE);
+    }
+
+    /**
+     * {@link #evaluate(PatternSet, double[][], TargetKind, TargetHemisphere, InputMode, Vec3, double)} with the
+     * dead zone {@code zone} applied to every unit output before it is used ({@link DeadZone#applyToOutput}); the
+     * raw measures use that output scaled to the raw output's length. SSE and MSE compare the raw outputs, which
+     * the zone does not change: they are what training minimised.
+     */
+    public static ErrorReport evaluate(PatternSet data, double[][] outputs, TargetKind target,
+                                       TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
+                                       double thresholdDeg, DeadZone zone) {
         int n = data.size();
         PatternSet fed = mode.trainingSet(data, target, hemisphere, limbAxis);
         double[][] in = data.inputs(), tg = data.targets(), s = fed.inputs();
@@ -149,10 +161,13 @@ public final class Metrics {
             if (!Double.isFinite(raw[0] + raw[1] + raw[2] + raw[3])) {
                 System.arraycopy(o, 0, raw, 0, 4); // no length to show: counts as the identity, as below
             }
-            double d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
-            double d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
             double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
             double sw = s[0][i], sx = s[1][i], sy = s[2][i], sz = s[3][i];
+            if (zone.active()) {
+                zoned(zone, o, raw, sw, sx, sy, sz, target);
+            }
+            double d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
+            double d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
             networkCorrected(raw, qw, qx, qy, qz, sw, sx, sy, sz, target, rawNet);
             networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, target, net);
             if (target == TargetKind.CORRECTION) {
@@ -200,6 +215,71 @@ public final class Metrics {
         return new ErrorReport(n, sse, n == 0 ? Double.NaN : sse / (4.0 * n), mean(sumPy, n), maxPy,
                 mean(sumAng, n), maxAng, mean(sumPyRaw, n), maxPyRaw, mean(sumD4, n), maxD4, mean(sumD4Raw, n),
                 maxD4Raw, thresholdDeg, new Confusion(tp, fp, tn, fn));
+    }
+
+    /**
+     * The unit output {@code o} through the dead zone, and the raw output {@code raw} replaced by the result at
+     * the raw output's length (a zero raw output stays zero).
+     */
+    private static void zoned(DeadZone zone, double[] o, double[] raw, double sw, double sx, double sy, double sz,
+                              TargetKind target) {
+        double before0 = o[0], before1 = o[1], before2 = o[2], before3 = o[3];
+        zone.applyToOutput(o, sw, sx, sy, sz, target);
+        if (o[0] == before0 && o[1] == before1 && o[2] == before2 && o[3] == before3) {
+            return; // unchanged: the raw output too, bit for bit
+        }
+        double len = Math.sqrt(raw[0] * raw[0] + raw[1] * raw[1] + raw[2] * raw[2] + raw[3] * raw[3]);
+        for (int c = 0; c < 4; c++) {
+            raw[c] = o[c] * len;
+        }
+    }
+
+    /**
+     * The turn in radians of the network's correction for every pattern of {@code data} ({@link #turn}), from
+     * the outputs {@code outputs[c][i]} of a network fed as {@code mode} says, after the dead zone {@code zone}.
+     */
+    public static double[] turns(PatternSet data, double[][] outputs, TargetKind target, InputMode mode,
+                                 Vec3 limbAxis, DeadZone zone) {
+        int n = data.size();
+        double[][] s = new double[4][n];
+        mode.netInputs(data.inputs(), n, limbAxis, s);
+        double[] turns = new double[n];
+        double[] o = new double[4];
+        for (int i = 0; i < n; i++) {
+            for (int c = 0; c < 4; c++) {
+                o[c] = outputs[c][i];
+            }
+            unitOrIdentity(o);
+            zone.applyToOutput(o, s[0][i], s[1][i], s[2][i], s[3][i], target);
+            turns[i] = turn(o, s[0][i], s[1][i], s[2][i], s[3][i], target);
+        }
+        return turns;
+    }
+
+    /**
+     * {@link #evaluate(PatternSet, double[][], TargetKind, TargetHemisphere, InputMode, Vec3, double, DeadZone)} on
+     * the patterns of {@code data} whose validity is {@code valid} only (with their outputs): what a change aimed at
+     * one class costs the other.
+     */
+    public static ErrorReport evaluateClass(PatternSet data, double[][] outputs, boolean valid, TargetKind target,
+                                            TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
+                                            double thresholdDeg, DeadZone zone) {
+        int n = 0;
+        for (int i = 0; i < data.size(); i++) {
+            n += data.valid(i) == valid ? 1 : 0;
+        }
+        PatternSet.Builder b = new PatternSet.Builder(n);
+        double[][] o = new double[4][n];
+        for (int i = 0, k = 0; i < data.size(); i++) {
+            if (data.valid(i) == valid) {
+                b.add(data.input(i).toArray(), data.target(i).toArray(), valid);
+                for (int c = 0; c < 4; c++) {
+                    o[c][k] = outputs[c][i];
+                }
+                k++;
+            }
+        }
+        return evaluate(b.build(), o, target, hemisphere, mode, limbAxis, thresholdDeg, zone);
     }
 
     private static double mean(double sum, int n) {

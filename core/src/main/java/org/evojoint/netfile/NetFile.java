@@ -27,6 +27,7 @@ import org.evojoint.io.InputFileException;
 import org.evojoint.io.InvalidValueException;
 import org.evojoint.io.Json;
 import org.evojoint.io.JsonObjectReader;
+import org.evojoint.metrics.DeadZone;
 import org.evojoint.network.Activation;
 import org.evojoint.network.Network;
 import org.evojoint.network.NodeRole;
@@ -62,16 +63,21 @@ import org.evojoint.quaternion.Vec3;
  * @param limbAxis   the limb's rest direction (normalised here)
  * @param constraint the constraint the network was trained on
  * @param provenance free-form metadata (resolved configuration, seed, fitness, metrics, ...)
+ * @param deadZone   the smooth dead zone applied to the network's correction ({@code io.deadZone}, version 4;
+ *                   a file without it means {@link DeadZone#NONE})
  */
 public record NetFile(Network network, TargetKind target, TargetHemisphere targetHemisphere, InputMode inputMode,
-                      Vec3 limbAxis, ConstraintConfig constraint, ObjectNode provenance) {
+                      Vec3 limbAxis, ConstraintConfig constraint, ObjectNode provenance, DeadZone deadZone) {
 
     public static final String FORMAT = "evojoint-net";
     /**
-     * The newest version, written for nets with targets on the canonical hemisphere ({@code io.targetHemisphere});
-     * every other net is written as version 2, byte for byte as before that key, and versions 1 and 2 are read.
+     * The newest version, written for nets with a dead zone ({@code io.deadZone}); the others are written as
+     * version 3 (targets on the canonical hemisphere, {@code io.targetHemisphere}) or 2, byte for byte as before
+     * those keys, and versions 1 to 3 are read.
      */
-    public static final int VERSION = 3;
+    public static final int VERSION = 4;
+    /** The version of nets without a dead zone whose targets are on the canonical hemisphere. */
+    public static final int VERSION_CANONICAL_HEMISPHERE = 3;
     /** The version of nets whose targets are on the input's hemisphere. */
     public static final int VERSION_INPUT_HEMISPHERE = 2;
     /** The quaternion components, in the order of the four inputs and of the four outputs. */
@@ -83,8 +89,11 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
     private static final List<String> LINK_KEYS = List.of("from", "to", "weight");
     private static final List<String> IO_KEYS_V1 = List.of("inputs", "outputs", "target", "limbAxis");
     private static final List<String> IO_KEYS_V2 = List.of("inputs", "outputs", "target", "inputMode", "limbAxis");
-    private static final List<String> IO_KEYS = List.of("inputs", "outputs", "target", "targetHemisphere",
+    private static final List<String> IO_KEYS_V3 = List.of("inputs", "outputs", "target", "targetHemisphere",
             "inputMode", "limbAxis");
+    private static final List<String> IO_KEYS = List.of("inputs", "outputs", "target", "targetHemisphere",
+            "inputMode", "limbAxis", "deadZone");
+    private static final List<String> DEAD_ZONE_KEYS = List.of("startDeg", "endDeg");
     /** {@link #COMPONENTS} as the JSON array {@code io.inputs} and {@code io.outputs} may give. */
     private static final ArrayNode COMPONENT_ARRAY = F.arrayNode().add("w").add("x").add("y").add("z");
 
@@ -93,6 +102,7 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         Objects.requireNonNull(targetHemisphere, "targetHemisphere");
         Objects.requireNonNull(inputMode, "inputMode");
         Objects.requireNonNull(constraint, "constraint");
+        Objects.requireNonNull(deadZone, "deadZone");
         network = network.foldGains();
         if (network.topology().inputCount() != 4 || network.topology().outputCount() != 4) {
             throw new IllegalArgumentException("evojoint nets have 4 inputs and 4 outputs");
@@ -102,6 +112,17 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         limbAxis = limbAxis.normalize();
         constraint = normalized(constraint);
         provenance = provenance == null ? F.objectNode() : provenance.deepCopy();
+    }
+
+    /** A net without a dead zone ({@link DeadZone#NONE}). */
+    public NetFile(Network network, TargetKind target, TargetHemisphere targetHemisphere, InputMode inputMode,
+                   Vec3 limbAxis, ConstraintConfig constraint, ObjectNode provenance) {
+        this(network, target, targetHemisphere, inputMode, limbAxis, constraint, provenance, DeadZone.NONE);
+    }
+
+    /** The same net with the dead zone {@code zone} (replacing any it had). */
+    public NetFile withDeadZone(DeadZone zone) {
+        return new NetFile(network, target, targetHemisphere, inputMode, limbAxis, constraint, provenance, zone);
     }
 
     /** A net whose targets are on the input's hemisphere ({@link TargetHemisphere#INPUT}). */
@@ -141,7 +162,8 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         Topology t = network.topology();
         ObjectNode root = F.objectNode();
         root.put("format", FORMAT);
-        root.put("version", targetHemisphere == TargetHemisphere.INPUT ? VERSION_INPUT_HEMISPHERE : VERSION);
+        root.put("version", deadZone.active() ? VERSION
+                : targetHemisphere == TargetHemisphere.INPUT ? VERSION_INPUT_HEMISPHERE : VERSION_CANONICAL_HEMISPHERE);
         ArrayNode nodes = root.putArray("nodes");
         int firstOutput = t.nodeCount() - t.outputCount();
         for (int j = 0; j < t.nodeCount(); j++) {
@@ -178,6 +200,11 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         }
         io.put("inputMode", inputMode.label());
         io.set("limbAxis", ConfigWriter.direction(limbAxis));
+        if (deadZone.active()) {
+            ObjectNode dz = io.putObject("deadZone");
+            dz.put("startDeg", deadZone.startDeg());
+            dz.put("endDeg", deadZone.endDeg());
+        }
         root.set("constraint", ConfigWriter.constraint(constraint));
         root.set("provenance", provenance.deepCopy());
         return root;
@@ -211,13 +238,14 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         top.allowOnly(TOP_KEYS);
         Parsed net = network(top.objects("nodes"), top.objects("links"));
         JsonObjectReader io = top.requiredObject("io");
-        io.allowOnly(version == 1 ? IO_KEYS_V1 : version == 2 ? IO_KEYS_V2 : IO_KEYS);
+        io.allowOnly(version == 1 ? IO_KEYS_V1 : version == 2 ? IO_KEYS_V2 : version == 3 ? IO_KEYS_V3 : IO_KEYS);
         components(io, "inputs");
         components(io, "outputs");
         TargetKind target = io.requiredChoice("target", TargetKind.class);
         TargetHemisphere hemisphere = io.choice("targetHemisphere", TargetHemisphere.INPUT, TargetHemisphere.class);
         InputMode mode = io.choice("inputMode", InputMode.QUATERNION, InputMode.class);
         Vec3 limbAxis = ConfigReader.requiredDirection(io, "limbAxis");
+        DeadZone zone = deadZone(io);
         ConstraintConfig constraint = ConfigReader.constraint(top.requiredObject("constraint"), limbAxis);
         JsonNode prov = top.value("provenance"); // free-form: only its being an object is checked
         if (prov != null) {
@@ -225,7 +253,21 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         }
         ObjectNode provenance = (ObjectNode) prov;
         return new NetFile(Network.of(net.topology, net.params), target, hemisphere, mode, limbAxis, constraint,
-                provenance);
+                provenance, zone);
+    }
+
+    /** The optional {@code io.deadZone}: {@code {"startDeg": a, "endDeg": b}}, {@code 0 <= a < b <= 180}. */
+    private static DeadZone deadZone(JsonObjectReader io) {
+        if (!io.has("deadZone")) {
+            return DeadZone.NONE;
+        }
+        JsonObjectReader dz = io.requiredObject("deadZone");
+        dz.allowOnly(DEAD_ZONE_KEYS);
+        double start = dz.requiredNumber("startDeg"), end = dz.requiredNumber("endDeg");
+        if (!(start >= 0 && start < end && end <= 180)) {
+            throw dz.fail("must have 0 <= startDeg < endDeg <= 180, got startDeg " + start + " and endDeg " + end);
+        }
+        return new DeadZone(start, end);
     }
 
     private record Parsed(Topology topology, double[] params) {

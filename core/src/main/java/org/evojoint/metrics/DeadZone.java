@@ -1,0 +1,150 @@
+package org.evojoint.metrics;
+
+import org.evojoint.dataset.TargetKind;
+import org.evojoint.quaternion.QuaternionArrays;
+
+/**
+ * A smooth dead zone on a network's correction: the rotation angle {@code theta} of the correction {@code k} is
+ * scaled by the ramp {@code s(theta)}, which is 0 up to {@link #startDeg} (the correction becomes the identity:
+ * valid poses are left alone exactly), 1 from {@link #endDeg} on (the correction is used as it is, bit for bit),
+ * and the smoothstep {@code t^2 (3 - 2t)}, {@code t = (theta - start) / (end - start)}, between. The result is
+ * {@code slerp(1, k, s)}: the rotation about {@code k}'s axis by {@code s(theta) theta}, a C1 function of
+ * {@code theta} (its slope is 0 at the start and 1 at the end), so a corrected orientation never jumps, as a hard
+ * dead zone's would by up to its width ({@code docs/valid-poses.md}).
+ *
+ * <p>Why the ramp is on the network's own turn: the network already says how far it would turn, and valid poses
+ * are those it turns by little; the thresholds come from a calibration on the validation split
+ * ({@link #calibrate}). Immutable; {@link #NONE} ({@code 0, 0}) changes nothing.
+ *
+ * @param startDeg the turn in degrees up to which the correction is the identity, in [0, 180]
+ * @param endDeg   the turn in degrees from which the correction is unchanged, above {@code startDeg} (or both 0)
+ */
+public record DeadZone(double startDeg, double endDeg) {
+
+    /** No dead zone: every correction is applied as the network gives it. */
+    public static final DeadZone NONE = new DeadZone(0, 0);
+
+    public DeadZone {
+        if (!(startDeg >= 0 && endDeg <= 180)) {
+            throw new IllegalArgumentException("the dead zone must lie in [0, 180] degrees, got " + startDeg
+                    + " to " + endDeg);
+        }
+        if (!(startDeg < endDeg) && !(startDeg == 0 && endDeg == 0)) {
+            // a zero-width zone is a hard threshold: the corrected orientation would jump by its width there
+            throw new IllegalArgumentException("the dead zone's end (" + endDeg + " degrees) must be above its start ("
+                    + startDeg + " degrees)");
+        }
+    }
+
+    /** Whether this zone changes any correction. */
+    public boolean active() {
+        return endDeg > 0;
+    }
+
+    /** The ramp {@code s(theta)} for a turn of {@code thetaRad} radians: 0, the smoothstep, or 1. */
+    public double ramp(double thetaRad) {
+        double t0 = Math.toRadians(startDeg), t1 = Math.toRadians(endDeg);
+        if (!active() || thetaRad >= t1) {
+            return 1;
+        }
+        if (thetaRad <= t0) {
+            return 0;
+        }
+        double t = (thetaRad - t0) / (t1 - t0);
+        return t * t * (3 - 2 * t);
+    }
+
+    /**
+     * Applies the zone to the unit correction {@code k[0..3]} in place: {@code (w, v)} with turn
+     * {@code theta = 2 atan2(|v|, |w|)} becomes {@code (sign(w) cos(h), v sin(h) / |v|)} with
+     * {@code h = s(theta) theta / 2}, the same rotation axis and the side of {@code k}'s {@code w} (the identity,
+     * signed so, when {@code s = 0}); unchanged when {@code s = 1}.
+     *
+     * @return the turn of the correction after the zone, in radians
+     */
+    public double applyToCorrection(double[] k) {
+        double vn = Math.sqrt(k[1] * k[1] + k[2] * k[2] + k[3] * k[3]);
+        double theta = 2 * Math.atan2(vn, Math.abs(k[0]));
+        double s = ramp(theta);
+        if (s == 1) {
+            return theta;
+        }
+        double sign = k[0] < 0 ? -1 : 1;
+        if (s == 0) {
+            k[0] = sign;
+            k[1] = 0;
+            k[2] = 0;
+            k[3] = 0;
+            return 0;
+        }
+        double h = s * theta / 2;
+        double f = StrictMath.sin(h) / vn;
+        k[0] = sign * StrictMath.cos(h);
+        k[1] *= f;
+        k[2] *= f;
+        k[3] *= f;
+        return 2 * h;
+    }
+
+    /**
+     * Applies the zone to a network's unit output {@code o[0..3]} in place, for a network fed {@code s} (the
+     * orientation, or its swing): for target {@code correction} the output is the correction; for
+     * {@code corrected} the correction is {@code o s*}, and the output becomes {@code k' s}. An output the zone
+     * does not change (turn at or above its end) is left as it is, bit for bit.
+     */
+    public void applyToOutput(double[] o, double sw, double sx, double sy, double sz, TargetKind target) {
+        if (!active()) {
+            return;
+        }
+        if (target == TargetKind.CORRECTION) {
+            applyToCorrection(o);
+            return;
+        }
+        double[] k = new double[4];
+        QuaternionArrays.multiply(o[0], o[1], o[2], o[3], sw, -sx, -sy, -sz, k, 0); // k = o s*
+        double vn = Math.sqrt(k[1] * k[1] + k[2] * k[2] + k[3] * k[3]);
+        if (ramp(2 * Math.atan2(vn, Math.abs(k[0]))) == 1) {
+            return;
+        }
+        applyToCorrection(k);
+        QuaternionArrays.multiply(k[0], k[1], k[2], k[3], sw, sx, sy, sz, o, 0);
+    }
+
+    /**
+     * The zone calibrated on the turns (radians) of valid patterns: it starts at their {@code percentile}-th
+     * percentile (linear interpolation between order statistics, as {@link #percentile} computes it) and ends at
+     * {@code ratio} times that, so that that share of the valid patterns is left alone exactly.
+     */
+    public static DeadZone calibrate(double[] validTurnsRad, double percentile, double ratio) {
+        if (validTurnsRad.length == 0) {
+            throw new IllegalArgumentException("no valid patterns to calibrate a dead zone on");
+        }
+        if (!(ratio > 1) || !Double.isFinite(ratio)) {
+            throw new IllegalArgumentException("the dead zone's end-to-start ratio must be above 1, got " + ratio);
+        }
+        double start = Math.toDegrees(percentile(validTurnsRad, percentile));
+        if (!(start > 0)) {
+            throw new IllegalArgumentException("the valid patterns' turns are all 0: no dead zone to calibrate");
+        }
+        return new DeadZone(start, Math.min(180, start * ratio));
+    }
+
+    /**
+     * The {@code p}-th percentile ({@code p} in [0, 100]) of {@code values}: with the values sorted as
+     * {@code v_0 <= ... <= v_(n-1)} and {@code r = p (n - 1) / 100}, {@code v_floor(r)} plus the fraction
+     * {@code r - floor(r)} of the step to the next one (NumPy's default, "linear").
+     */
+    public static double percentile(double[] values, double p) {
+        if (!(p >= 0 && p <= 100)) {
+            throw new IllegalArgumentException("a percentile must be in [0, 100], got " + p);
+        }
+        if (values.length == 0) {
+            return Double.NaN;
+        }
+        double[] v = values.clone();
+        java.util.Arrays.sort(v);
+        double r = p * (v.length - 1) / 100;
+        int i = (int) Math.floor(r);
+        return i + 1 < v.length ? v[i] + (r - i) * (v[i + 1] - v[i]) : v[i];
+    }
+}
