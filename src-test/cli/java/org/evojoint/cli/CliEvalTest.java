@@ -51,6 +51,16 @@ class CliEvalTest {
         return Metrics.evaluate(set, out, net.target(), net.limbAxis(), thresholdDeg);
     }
 
+    /**
+     * A split's metrics without the keys added for valid poses (CliValidPosesTest checks those): the keys before
+     * them, unchanged.
+     */
+    static JsonNode existing(JsonNode split) {
+        com.fasterxml.jackson.databind.node.ObjectNode o = split.deepCopy();
+        assertThat(o.remove(List.of("invalidPatterns", "validPatterns", "validTurns"))).isNotNull();
+        return o;
+    }
+
     @ParameterizedTest
     @EnumSource(TargetKind.class)
     void jsonIsMetricsEvaluateOfEverySplit(TargetKind kind) throws Exception {
@@ -65,7 +75,7 @@ class CliEvalTest {
             ErrorReport e = expected(f, s, Metrics.DEFAULT_THRESHOLD_DEG);
             JsonNode m = j.get(s.label());
 
-            assertThat(Json.write(m)).isEqualTo(Json.write(ErrorReportJson.of(e))); // text: exact doubles
+            assertThat(Json.write(existing(m))).isEqualTo(Json.write(ErrorReportJson.of(e))); // exact doubles
             assertThat(m.get("patterns").asInt()).isEqualTo(f.data().split(s).size());
             assertThat(m.get("sse").asDouble()).isEqualTo(e.sse());
             assertThat(m.get("meanAngularDeg").asDouble()).isEqualTo(e.meanAngularDeg());
@@ -111,7 +121,8 @@ class CliEvalTest {
 
         JsonNode test = Json.parse(r.out()).get("test");
 
-        assertThat(Json.write(test)).isEqualTo(Json.write(ErrorReportJson.of(expected(correction, Split.TEST, 45))));
+        assertThat(Json.write(existing(test)))
+                .isEqualTo(Json.write(ErrorReportJson.of(expected(correction, Split.TEST, 45))));
         assertThat(test.get("thresholdDeg").asDouble()).isEqualTo(45);
         assertThat(CliRun.of("eval", correction.net(), "--data", correction.csv(), "--threshold", "0.5").out())
                 .contains("more than 0.5 deg");
