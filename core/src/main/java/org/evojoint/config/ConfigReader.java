@@ -108,8 +108,15 @@ public final class ConfigReader {
         WeightInit init = s.choice("weightInit", d.weightInit(), WeightInit.class);
         double range = s.number("initRange", d.initRange());
         int hidden = s.int32("hidden", d.hidden());
+        java.util.Optional<DeadZoneSpec> zone = java.util.Optional.empty();
+        if (s.has("deadZone")) {
+            JsonObjectReader z = s.requiredObject("deadZone");
+            zone = java.util.Optional.of(new DeadZoneSpec(z.number("percentile", DeadZoneSpec.DEFAULT.percentile()),
+                    z.number("ratio", DeadZoneSpec.DEFAULT.ratio())));
+            z.finish();
+        }
         s.finish();
-        return new TrainingConfig(rprop, maxEpochs, stopError, measure, init, range, hidden);
+        return new TrainingConfig(rprop, maxEpochs, stopError, measure, init, range, hidden, zone);
     }
 
     private static EvolutionConfig evolution(JsonObjectReader s, TrainingConfig training) {

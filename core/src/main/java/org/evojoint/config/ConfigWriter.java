@@ -88,6 +88,8 @@ public final class ConfigWriter {
         o.put("weightInit", t.weightInit().label());
         o.put("initRange", t.initRange());
         o.put("hidden", t.hidden());
+        // written only when set, so that configurations without it stay byte for byte as before the key
+        t.deadZone().ifPresent(z -> o.putObject("deadZone").put("percentile", z.percentile()).put("ratio", z.ratio()));
         return o;
     }
 

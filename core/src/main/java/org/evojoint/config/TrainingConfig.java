@@ -4,6 +4,8 @@ import static org.evojoint.io.Checks.intIn;
 import static org.evojoint.io.Checks.numberIn;
 import static org.evojoint.io.Checks.present;
 
+import java.util.Optional;
+
 import org.evojoint.training.RpropSettings;
 import org.evojoint.training.RpropVariant;
 import org.evojoint.training.StopMeasure;
@@ -23,9 +25,11 @@ import org.evojoint.training.WeightInit;
  * @param initRange   the initialisation range, in [0, 1000]
  * @param hidden      hidden nodes of the fixed layered topology that {@code evojoint train} uses by default, in
  *                    [0, 1000]
+ * @param deadZone    how the trained network's dead zone is calibrated ({@code training.deadZone}); empty (the
+ *                    default) for none
  */
 public record TrainingConfig(RpropSettings rprop, int maxEpochs, double stopError, StopMeasure stopMeasure,
-                             WeightInit weightInit, double initRange, int hidden) {
+                             WeightInit weightInit, double initRange, int hidden, Optional<DeadZoneSpec> deadZone) {
 
     /** The largest {@code maxEpochs} accepted. */
     public static final int MAX_EPOCHS = 10_000_000;
@@ -42,6 +46,13 @@ public record TrainingConfig(RpropSettings rprop, int maxEpochs, double stopErro
         present("training.weightInit", weightInit);
         numberIn("training.initRange", initRange, 0, 1e3);
         intIn("training.hidden", hidden, 0, 1000);
+        present("training.deadZone", deadZone);
+    }
+
+    /** A configuration without a dead zone. */
+    public TrainingConfig(RpropSettings rprop, int maxEpochs, double stopError, StopMeasure stopMeasure,
+                          WeightInit weightInit, double initRange, int hidden) {
+        this(rprop, maxEpochs, stopError, stopMeasure, weightInit, initRange, hidden, Optional.empty());
     }
 
     public Trainer trainer() {
@@ -68,6 +79,7 @@ public record TrainingConfig(RpropSettings rprop, int maxEpochs, double stopErro
         private WeightInit weightInit;
         private double initRange;
         private int hidden;
+        private Optional<DeadZoneSpec> deadZone;
 
         private Builder(TrainingConfig c) {
             rprop(c.rprop);
@@ -77,6 +89,7 @@ public record TrainingConfig(RpropSettings rprop, int maxEpochs, double stopErro
             weightInit = c.weightInit;
             initRange = c.initRange;
             hidden = c.hidden;
+            deadZone = c.deadZone;
         }
 
         /** Every RPROP key at once. */
@@ -150,9 +163,14 @@ public record TrainingConfig(RpropSettings rprop, int maxEpochs, double stopErro
             return this;
         }
 
+        public Builder deadZone(Optional<DeadZoneSpec> v) {
+            deadZone = v;
+            return this;
+        }
+
         public TrainingConfig build() {
             return new TrainingConfig(new RpropSettings(algorithm, etaPlus, etaMinus, initialStep, minStep, maxStep),
-                    maxEpochs, stopError, stopMeasure, weightInit, initRange, hidden);
+                    maxEpochs, stopError, stopMeasure, weightInit, initRange, hidden, deadZone);
         }
     }
 }

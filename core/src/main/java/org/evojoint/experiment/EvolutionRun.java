@@ -114,6 +114,7 @@ public final class EvolutionRun implements AutoCloseable {
             RunDirectory.prepare(dir, force, FILES, ADVICE, List.of(LOCK));
             EvolutionRun run = new EvolutionRun(config, dir, lock, RunDirectory.removeTemporaryFiles(dir, FILES));
             RunDataset.Loaded d = RunDataset.generate(config); // first: a configuration it refuses writes nothing
+            DeadZoneCalibration.check(config, d.data());
             AtomicFiles.writeString(dir.resolve(CONFIG), ConfigWriter.toJsonString(config));
             RunDataset.write(d, dir.resolve(DATASET));
             run.data = d;
@@ -304,7 +305,8 @@ public final class EvolutionRun implements AutoCloseable {
         if (completed) {
             new NetFile(result.network(), config.dataset().target(), config.dataset().targetHemisphere(),
                     config.dataset().inputMode(), config.limbAxis(), config.constraint(),
-                    ResultJson.provenance(config, result)).write(dir.resolve(BEST_NET));
+                    ResultJson.provenance(config, result), DeadZoneCalibration.of(config, result.network(), d.data()))
+                    .write(dir.resolve(BEST_NET));
             AtomicFiles.writeString(dir.resolve(SUMMARY), Json.write(ResultJson.summary(result)));
         }
         return result;
@@ -316,10 +318,11 @@ public final class EvolutionRun implements AutoCloseable {
         Individual bestIndividual = end.best();
         Evaluation best = bestIndividual.evaluation();
         Network net = best.network().foldGains();
-        // train and validation are never empty in an evolution; an empty test split is left out
+        // train and validation are never empty in an evolution; an empty test split is left out; the metrics are
+        // those of the net file, its dead zone applied
         Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(),
                 config.dataset().targetHemisphere(), config.dataset().inputMode(), config.limbAxis(),
-                Metrics.DEFAULT_THRESHOLD_DEG);
+                Metrics.DEFAULT_THRESHOLD_DEG, DeadZoneCalibration.of(config, net, data));
         return new EvolutionResult(config.name(), completed, end.generation() + 1, config.evolution().population(),
                 config.evolution().seed(), config.dataset().seed(), end.bestGeneration(), best.fitness(),
                 bestIndividual.genome(), net, best.hidden(), best.links(), best.epochs(), best.epochBudget(),

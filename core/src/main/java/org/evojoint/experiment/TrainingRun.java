@@ -13,6 +13,7 @@ import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.io.AtomicFiles;
+import org.evojoint.metrics.DeadZone;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.metrics.ErrorReport;
 import org.evojoint.metrics.Metrics;
@@ -58,6 +59,7 @@ public final class TrainingRun {
      */
     public static TrainingSummary run(RunConfig config, Dataset data, Network init, long seed, Path dir,
                                       boolean force, TrainingListener listener) {
+        DeadZoneCalibration.check(config, data);
         RunDirectory.prepare(dir, force, List.of(NET, CURVE, EvolutionRun.CONFIG), "pass --force to write into it");
         TrainingConfig tc = config.training();
         Topology t = init != null ? init.topology() : defaultTopology(config);
@@ -73,13 +75,14 @@ public final class TrainingRun {
         }
         double seconds = (System.nanoTime() - t0) / 1e9;
         Network net = Network.of(t, r.params());
+        DeadZone zone = DeadZoneCalibration.of(config, net.foldGains(), data);
         Map<Split, ErrorReport> metrics = Metrics.evaluateSplits(net, data, config.dataset().target(),
-                config.dataset().targetHemisphere(), mode, config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
+                config.dataset().targetHemisphere(), mode, config.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, zone);
         TrainingSummary summary = new TrainingSummary(net, r.epochs(), r.stopped(), r.mse(), t.hiddenCount(),
                 t.linkCount(), seconds, metrics, r.trajectory());
         AtomicFiles.writeString(dir.resolve(EvolutionRun.CONFIG), ConfigWriter.toJsonString(config));
         new NetFile(net, config.dataset().target(), config.dataset().targetHemisphere(), mode, config.limbAxis(),
-                config.constraint(), ResultJson.provenance(config, seed, summary)).write(dir.resolve(NET));
+                config.constraint(), ResultJson.provenance(config, seed, summary), zone).write(dir.resolve(NET));
         double denom = (double) data.train().size() * t.outputCount();
         double[] traj = r.trajectory();
         AtomicFiles.writeText(dir.resolve(CURVE), w -> {

@@ -101,11 +101,20 @@ public final class Metrics {
     public static Map<Split, ErrorReport> evaluateSplits(Network net, Dataset data, TargetKind target,
                                                          TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
                                                          double thresholdDeg) {
+        return evaluateSplits(net, data, target, hemisphere, mode, limbAxis, thresholdDeg, DeadZone.NONE);
+    }
+
+    /** {@link #evaluateSplits(Network, Dataset, TargetKind, TargetHemisphere, InputMode, Vec3, double)} with {@code zone}. */
+    public static Map<Split, ErrorReport> evaluateSplits(Network net, Dataset data, TargetKind target,
+                                                         TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
+                                                         double thresholdDeg, DeadZone zone) {
         Map<Split, ErrorReport> metrics = new EnumMap<>(Split.class);
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             if (!set.isEmpty()) {
-                metrics.put(s, evaluate(net, set, target, hemisphere, mode, limbAxis, thresholdDeg));
+                double[][] in = mode.trainingSet(set, target, hemisphere, limbAxis).inputs();
+                metrics.put(s, evaluate(set, net.forward(in, set.size()), target, hemisphere, mode, limbAxis,
+                        thresholdDeg, zone));
             }
         }
         return metrics;
