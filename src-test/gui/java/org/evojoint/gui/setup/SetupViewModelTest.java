@@ -167,6 +167,20 @@ class SetupViewModelTest {
     }
 
     @Test
+    void theDeadZoneKeyIsKeptFromTheFile() throws Exception {
+        Path p = tmp.resolve("dead-zone.json");
+        Files.writeString(p, "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 40},"
+                + " \"training\": {\"deadZone\": {\"percentile\": 99, \"ratio\": 3}}}");
+        SetupViewModel m = new SetupViewModel();
+        assertThat(m.load(p)).isTrue();
+        m.generationsProperty().set(3);
+        m.training().hiddenProperty().set(7);
+
+        assertThat(m.config().orElseThrow().training().deadZone())
+                .contains(new org.evojoint.config.DeadZoneSpec(99, 3));
+    }
+
+    @Test
     void aBadFileLeavesTheModelUnchangedWithAOneLineError() throws Exception {
         SetupViewModel m = new SetupViewModel();
         m.generationsProperty().set(7);

@@ -45,7 +45,11 @@ public final class TrainingFields {
                 weightInit, initRange, hidden);
     }
 
+    /** {@code training.deadZone}, which the form has no field for: kept as loaded so that saving keeps it. */
+    private java.util.Optional<org.evojoint.config.DeadZoneSpec> deadZone = java.util.Optional.empty();
+
     void show(TrainingConfig t) {
+        deadZone = t.deadZone();
         RpropSettings r = t.rprop();
         algorithm.set(r.variant());
         etaPlus.set(r.etaPlus());
@@ -66,7 +70,8 @@ public final class TrainingFields {
         return TrainingConfig.builder().algorithm(algorithm.get()).etaPlus(etaPlus.get()).etaMinus(etaMinus.get())
                 .initialStep(initialStep.get()).minStep(minStep.get()).maxStep(maxStep.get())
                 .maxEpochs(maxEpochs.get()).stopError(stopError.get()).stopMeasure(stopMeasure.get())
-                .weightInit(weightInit.get()).initRange(initRange.get()).hidden(hidden.get()).build();
+                .weightInit(weightInit.get()).initRange(initRange.get()).hidden(hidden.get()).deadZone(deadZone)
+                .build();
     }
 
     public ObjectProperty<RpropVariant> algorithmProperty() { return algorithm; }
