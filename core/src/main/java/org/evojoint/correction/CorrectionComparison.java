@@ -18,7 +18,7 @@ import org.evojoint.quaternion.Quaternion;
  * @param output           the raw network output
  * @param netCorrection    the network's correction {@code k}: its unit output {@code o} (target
  *                         {@code correction}), or {@code o} times the inverse of the network's input (target
- *                         {@code corrected})
+ *                         {@code corrected}), after the net's dead zone when it has one
  * @param netCorrected     the network-corrected orientation {@code k q} (for target {@code corrected} fed
  *                         {@code q} itself, {@code o}), negated when the net's targets are on the canonical
  *                         hemisphere and its {@code w} is negative
