@@ -10,8 +10,8 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
+import org.evojoint.experiment.DeadZoneCalibration;
 import org.evojoint.metrics.DeadZone;
-import org.evojoint.metrics.Metrics;
 import org.evojoint.netfile.NetFile;
 
 import picocli.CommandLine.Command;
@@ -66,26 +66,14 @@ final class CalibrateCommand implements Callable<Integer> {
         NetFile nf = NetFile.read(net).withDeadZone(DeadZone.NONE);
         Outputs.checkFile(out, force);
         PatternSet set = DatasetCsv.read(data).split(Split.VALIDATION);
-        double[][] fed = nf.inputMode().trainingSet(set, nf.target(), nf.targetHemisphere(), nf.limbAxis()).inputs();
-        double[] turns = Metrics.turns(set, nf.network().forward(fed, set.size()), nf.target(), nf.inputMode(),
-                nf.limbAxis(), DeadZone.NONE);
-        int valid = 0;
-        for (int i = 0; i < set.size(); i++) {
-            valid += set.valid(i) ? 1 : 0;
-        }
-        double[] validTurns = new double[valid];
-        for (int i = 0, k = 0; i < set.size(); i++) {
-            if (set.valid(i)) {
-                validTurns[k++] = turns[i];
-            }
-        }
+        int valid = set.size() - set.invalidCount();
         if (valid == 0) {
             throw new CliException(ExitCodes.BAD_INPUT, data + ": its validation split has no valid patterns to"
                     + " calibrate a dead zone on");
         }
         DeadZone zone;
         try {
-            zone = DeadZone.calibrate(validTurns, percentile, ratio);
+            zone = DeadZoneCalibration.of(nf, set, percentile, ratio);
         } catch (IllegalArgumentException e) {
             throw new CliException(ExitCodes.BAD_INPUT, data + ": " + e.getMessage());
         }

@@ -4,10 +4,15 @@ import org.evojoint.config.ConfigException;
 import org.evojoint.config.DeadZoneSpec;
 import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.TargetHemisphere;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.metrics.DeadZone;
 import org.evojoint.metrics.Metrics;
+import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Network;
+import org.evojoint.quaternion.Vec3;
 
 /**
  * The dead zone of a run's network ({@code training.deadZone}, {@code docs/valid-poses.md}): calibrated after
@@ -40,21 +45,35 @@ public final class DeadZoneCalibration {
 
     /** The zone calibrated by {@code spec} on the valid patterns of {@code validation}. */
     public static DeadZone of(DeadZoneSpec spec, RunConfig config, Network net, PatternSet validation) {
-        double[][] fed = config.dataset().inputMode().trainingSet(validation, config.dataset().target(),
-                config.dataset().targetHemisphere(), config.limbAxis()).inputs();
-        double[] turns = Metrics.turns(validation, net.forward(fed, validation.size()), config.dataset().target(),
-                config.dataset().inputMode(), config.limbAxis(), DeadZone.NONE);
-        int n = validation.size() - validation.invalidCount();
-        double[] valid = new double[n];
-        for (int i = 0, k = 0; i < validation.size(); i++) {
-            if (validation.valid(i)) {
-                valid[k++] = turns[i];
-            }
-        }
+        double[] valid = validTurns(net, config.dataset().target(), config.dataset().targetHemisphere(),
+                config.dataset().inputMode(), config.limbAxis(), validation);
         try {
             return DeadZone.calibrate(valid, spec.percentile(), spec.ratio());
         } catch (IllegalArgumentException e) {
             throw new ConfigException("training.deadZone", e.getMessage());
         }
+    }
+
+    /**
+     * The zone calibrated on the valid patterns of {@code validation} for the network of {@code net}, applied as
+     * the file says without any zone it has ({@link DeadZone#calibrate}, whose refusals it throws).
+     */
+    public static DeadZone of(NetFile net, PatternSet validation, double percentile, double ratio) {
+        return DeadZone.calibrate(validTurns(net.network(), net.target(), net.targetHemisphere(), net.inputMode(),
+                net.limbAxis(), validation), percentile, ratio);
+    }
+
+    /** The turns in radians of the network's correction of the valid patterns of {@code set}, without a zone. */
+    private static double[] validTurns(Network net, TargetKind target, TargetHemisphere hemisphere, InputMode mode,
+                                       Vec3 limbAxis, PatternSet set) {
+        double[][] fed = mode.trainingSet(set, target, hemisphere, limbAxis).inputs();
+        double[] turns = Metrics.turns(set, net.forward(fed, set.size()), target, mode, limbAxis, DeadZone.NONE);
+        double[] valid = new double[set.size() - set.invalidCount()];
+        for (int i = 0, k = 0; i < set.size(); i++) {
+            if (set.valid(i)) {
+                valid[k++] = turns[i];
+            }
+        }
+        return valid;
     }
 }
