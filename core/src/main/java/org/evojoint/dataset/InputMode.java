@@ -144,44 +144,6 @@ public enum InputMode implements Labeled {
      * {@code correction} becomes {@code c s* = +-k'}. A pattern whose input is its own swing keeps its target.
      */
     public PatternSet trainingSet(PatternSet set, TargetKind target, TargetHemisphere hemisphere, Vec3 a) {
-        if (hemisphere == TargetHemisphere.CANONICAL) {
-            return canonicalTrainingSet(set, target, a);
-        }
-        if (this == QUATERNION) {
-            return set;
-        }
-        int n = set.size();
-        double[][] q = set.inputs(), tg = set.targets();
-        double[][] in = new double[4][n], out = new double[4][n];
-        boolean[] valid = new boolean[n];
-        double[] s = new double[4], kq = new double[4], ks = new double[4];
-        boolean changed = false;
-        for (int i = 0; i < n; i++) {
-            swing(q[0][i], q[1][i], q[2][i], q[3][i], a.x(), a.y(), a.z(), s, 0);
-            boolean same = s[0] == q[0][i] && s[1] == q[1][i] && s[2] == q[2][i] && s[3] == q[3][i];
-            changed |= !same;
-            for (int c = 0; c < 4; c++) {
-                in[c][i] = s[c];
-            }
-            if (target == TargetKind.CORRECTION || same) {
-                for (int c = 0; c < 4; c++) {
-                    out[c][i] = tg[c][i];
-                }
-            } else {
-                // k = T q*, then k s
-                QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], q[0][i], -q[1][i], -q[2][i],
-                        -q[3][i], kq, 0);
-                QuaternionArrays.multiply(kq[0], kq[1], kq[2], kq[3], s[0], s[1], s[2], s[3], ks, 0);
-                double sign = ks[0] * s[0] + ks[1] * s[1] + ks[2] * s[2] + ks[3] * s[3] < 0 ? -1 : 1;
-                for (int c = 0; c < 4; c++) {
-                    out[c][i] = sign * ks[c];
-                }
-            }
-            valid[i] = set.valid(i);
-        }
-        return changed ? PatternSet.of(in, out, valid) : set;
-    }
-    private PatternSet canonicalTrainingSet(PatternSet set, TargetKind target, Vec3 a) {
         if (this == QUATERNION) {
             return set;
         }
@@ -190,31 +152,34 @@ public enum InputMode implements Labeled {
         double[][] in = new double[4][n], out = new double[4][n];
         boolean[] valid = new boolean[n];
         double[] s = new double[4], k = new double[4], ks = new double[4];
+        boolean canonical = hemisphere == TargetHemisphere.CANONICAL, correction = target == TargetKind.CORRECTION;
         boolean changed = false;
         for (int i = 0; i < n; i++) {
             swing(q[0][i], q[1][i], q[2][i], q[3][i], a.x(), a.y(), a.z(), s, 0);
             boolean same = s[0] == q[0][i] && s[1] == q[1][i] && s[2] == q[2][i] && s[3] == q[3][i];
             changed |= !same;
+            valid[i] = set.valid(i);
             for (int c = 0; c < 4; c++) {
                 in[c][i] = s[c];
                 out[c][i] = tg[c][i];
             }
-            valid[i] = set.valid(i);
-            if (same) {
+            // a pattern that is its own swing keeps its target, and so does a correction on the input's sheet
+            if (same || correction && !canonical) {
                 continue;
             }
-            if (target == TargetKind.CORRECTION) {
+            if (correction) {
                 for (int c = 0; c < 4; c++) {
                     k[c] = tg[c][i];
                 }
-            } else { // k' = T q*
+            } else { // k = T q*
                 QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], q[0][i], -q[1][i], -q[2][i],
                         -q[3][i], k, 0);
             }
             QuaternionArrays.multiply(k[0], k[1], k[2], k[3], s[0], s[1], s[2], s[3], ks, 0);
-            double sign = TargetHemisphere.CANONICAL.sign(ks, 0);
+            double sign = canonical ? TargetHemisphere.CANONICAL.sign(ks, 0)
+                    : ks[0] * s[0] + ks[1] * s[1] + ks[2] * s[2] + ks[3] * s[3] < 0 ? -1 : 1;
             for (int c = 0; c < 4; c++) {
-                out[c][i] = sign * (target == TargetKind.CORRECTION ? k[c] : ks[c]);
+                out[c][i] = sign * (correction ? k[c] : ks[c]);
             }
         }
         return changed ? PatternSet.of(in, out, valid) : set;
