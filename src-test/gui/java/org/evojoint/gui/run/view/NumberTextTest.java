@@ -31,5 +31,11 @@ class NumberTextTest {
         assertThat(NumberText.decade(1)).isEqualTo("10\u00B9");
         assertThat(NumberText.decade(-4)).isEqualTo("10\u207B\u2074");
         assertThat(NumberText.decade(12)).isEqualTo("10\u00B9\u00B2");
+        for (int k : new int[] {0, 1, -4, 12, -10}) {
+            assertThat(NumberText.decadeExponent(NumberText.decade(k))).isEqualTo(k);
+        }
+        assertThat(NumberText.decadeExponent("")).isNull();
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> NumberText.decadeExponent("2.5"))
+                .isInstanceOf(IllegalArgumentException.class).hasMessage("not a decade label: \"2.5\"");
     }
 }

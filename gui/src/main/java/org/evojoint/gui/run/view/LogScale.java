@@ -28,7 +28,7 @@ final class LogScale {
 
             @Override
             public Number fromString(String s) {
-                throw new UnsupportedOperationException("a log axis label is not parsed");
+                return NumberText.decadeExponent(s); // the axis coordinate is the exponent
             }
         });
         fit(Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY);

@@ -50,5 +50,35 @@ final class NumberText {
         return b.toString();
     }
 
+    /**
+     * The exponent {@code k} of a {@link #decade} label ({@code "1"} is 0, {@code "10⁻⁴"} is -4); null for the
+     * empty label of a tick between decades.
+     *
+     * @throws IllegalArgumentException when {@code label} is no decade label
+     */
+    static Integer decadeExponent(String label) {
+        if (label.isEmpty()) {
+            return null;
+        }
+        if (label.equals("1")) {
+            return 0;
+        }
+        if (!label.startsWith("10") || label.length() < 3) {
+            throw new IllegalArgumentException("not a decade label: \"" + label + "\"");
+        }
+        StringBuilder digits = new StringBuilder();
+        for (char c : label.substring(2).toCharArray()) {
+            int d = SUPERSCRIPT_DIGITS.indexOf(c);
+            if (c == '\u207B' && digits.length() == 0) {
+                digits.append('-');
+            } else if (d >= 0) {
+                digits.append((char) ('0' + d));
+            } else {
+                throw new IllegalArgumentException("not a decade label: \"" + label + "\"");
+            }
+        }
+        return Integer.parseInt(digits.toString());
+    }
+
     private static final String SUPERSCRIPT_DIGITS = "\u2070\u00B9\u00B2\u00B3\u2074\u2075\u2076\u2077\u2078\u2079";
 }

@@ -162,7 +162,7 @@ final class RunCharts {
 
             @Override
             public Number fromString(String s) {
-                throw new UnsupportedOperationException("an axis label is not parsed");
+                return s.isEmpty() ? null : Long.parseLong(s);
             }
         };
     }
