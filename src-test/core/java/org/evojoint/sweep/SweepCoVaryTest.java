@@ -123,6 +123,35 @@ class SweepCoVaryTest {
     }
 
     @Test
+    void jointsChooseASubsetOfTheFamilyInTheFamilysOrder() throws Exception {
+        Family f = FamilyGenerator.generate(FamilyReader.parse(SMALL_FAMILY));
+        String first = f.joints().get(0).name(), cone = f.joints().get(2).name();
+        Sweep s = Sweep.of(parse("[{\"family\": " + SMALL_FAMILY + ", \"joints\": [\"" + cone + "\", \"" + first
+                + "\"]}]", ", \"repeats\": 1"));
+        assertThat(s.cells().stream().map(s::describe).toList()).containsExactly("joint=" + first, "joint=" + cone);
+        assertThat(s.cells().get(1).config().constraint().withUnitDirections())
+                .isEqualTo(f.joints().get(2).constraint().withUnitDirections());
+        JsonNode entry = Json.parse(s.json()).get("vary").get(0);
+        assertThat(entry.has("joints")).isFalse(); // the labels record the choice
+        assertThat(entry.get("labels").toString()).isEqualTo("[\"" + first + "\",\"" + cone + "\"]");
+        assertThat(Sweep.of(SweepReader.parse(s.json(), null)).json()).isEqualTo(s.json());
+        List<String[]> cases = List.of(
+                new String[] {"[{\"family\": " + SMALL_FAMILY + ", \"joints\": [\"p09\"]}]",
+                    "vary[0].joints[0]: \"p09\" is not a joint of this family (its joints are " + first + " to "},
+                new String[] {"[{\"family\": " + SMALL_FAMILY + ", \"joints\": [\"" + first + "\", \"" + first
+                    + "\"]}]", "vary[0].joints[1]: \"" + first + "\" is named twice"},
+                new String[] {"[{\"family\": " + SMALL_FAMILY + ", \"joints\": []}]",
+                    "vary[0].joints: must name at least one joint of the family"},
+                new String[] {"[{\"family\": " + SMALL_FAMILY + ", \"joints\": [\"" + first + "\"], \"labels\":"
+                    + " [\"a\"], \"values\": [[{}, " + "{\"type\": \"cone\", \"radiusDeg\": 20}]]}]",
+                    "vary[0].joints: selects joints of a generated family; an entry that lists its values"});
+        for (String[] c : cases) {
+            assertThatThrownBy(() -> parse(c[0], ", \"repeats\": 1")).as(c[0])
+                    .isInstanceOf(InvalidValueException.class).hasMessageStartingWith(c[1]);
+        }
+    }
+
+    @Test
     void badEntriesAreRefusedNamingTheKey() {
         String cone = "{\"type\": \"cone\", \"radiusDeg\": 20}";
         List<String[]> cases = List.of(
@@ -147,7 +176,7 @@ class SweepCoVaryTest {
                 new String[] {"[{\"key\": \"limb.axis\", \"name\": \"a b\", \"labels\": [\"x\"], \"values\":"
                     + " [\"X\"]}]", "vary[0].name: must be a word such as joint"},
                 new String[] {"[{\"key\": \"limb.axis\", \"values\": [\"X\"], \"family\": {}}]",
-                    "vary[0].key: unknown key (allowed here: keys, name, family, labels, values)"},
+                    "vary[0].key: unknown key (allowed here: keys, name, family, joints, labels, values)"},
                 new String[] {"[{\"keys\": [\"constraint\", \"limb\"], \"family\": {}}]",
                     "vary[0].keys: a family sets limb and constraint together: must be [\"limb\", \"constraint\"]"},
                 new String[] {"[{\"family\": {}, \"labels\": [\"a\"]}]",

@@ -101,7 +101,7 @@ public final class SweepReader {
 
     private static SweepSpec.Vary vary(JsonObjectReader v) {
         if (v.has("family")) {
-            v.allowOnly(List.of("keys", "name", "family", "labels", "values"));
+            v.allowOnly(List.of("keys", "name", "family", "joints", "labels", "values"));
             return familyEntry(v);
         }
         v.allowOnly(List.of("key", "keys", "name", "labels", "values"));
@@ -140,6 +140,10 @@ public final class SweepReader {
         FamilySpec spec = FamilyReader.fromJson(v.requiredObject("family"));
         String name = v.string("name", "joint");
         if (v.has("values")) {
+            if (v.has("joints")) {
+                throw v.fail("joints", "selects joints of a generated family; an entry that lists its values"
+                        + " (as sweep.json records one) has already chosen them");
+            }
             SweepSpec.Vary recorded = listedEntry(v, FAMILY_KEYS);
             return entry(v, FAMILY_KEYS, recorded.values(), name, recorded.labels(), spec.toJson());
         }
@@ -152,13 +156,38 @@ public final class SweepReader {
         } catch (InvalidValueException e) {
             throw v.fail("family", e.getMessage());
         }
+        List<FamilyJoint> chosen = v.has("joints") ? chosen(v, family) : family.joints();
         List<List<JsonNode>> tuples = new ArrayList<>();
         List<String> labels = new ArrayList<>();
-        for (FamilyJoint j : family.joints()) {
+        for (FamilyJoint j : chosen) {
             tuples.add(List.of(j.limbJson(), j.constraintJson()));
             labels.add(j.name());
         }
         return entry(v, FAMILY_KEYS, tuples, name, labels, spec.toJson());
+    }
+
+    /**
+     * The family's joints that {@code joints} names, in the family's order (a subset for a study too costly to run
+     * on every joint, such as an ablation): each name once, every name a joint of the family.
+     */
+    private static List<FamilyJoint> chosen(JsonObjectReader v, Family family) {
+        List<JsonNode> names = v.requiredArray("joints");
+        if (names.isEmpty()) {
+            throw v.fail("joints", "must name at least one joint of the family");
+        }
+        java.util.Set<String> wanted = new java.util.LinkedHashSet<>();
+        List<String> known = family.joints().stream().map(FamilyJoint::name).toList();
+        for (int i = 0; i < names.size(); i++) {
+            String n = JsonObjectReader.string(names.get(i), v.path("joints[" + i + "]"));
+            if (!known.contains(n)) {
+                throw v.fail("joints[" + i + "]", "\"" + n + "\" is not a joint of this family (its joints are "
+                        + known.get(0) + " to " + known.get(known.size() - 1) + "; `evojoint family` lists them)");
+            }
+            if (!wanted.add(n)) {
+                throw v.fail("joints[" + i + "]", "\"" + n + "\" is named twice");
+            }
+        }
+        return family.joints().stream().filter(j -> wanted.contains(j.name())).toList();
     }
 
     /** {@code key} (one) or {@code keys} (at least two), not both. */
