@@ -45,6 +45,17 @@ class CliSweepTest {
     }
 
     @Test
+    void breadthFirstRunsEveryCombinationsFirstRepeatBeforeAnySecond(@TempDir Path dir) throws Exception {
+        CliRun r = CliRun.of("sweep", TINY, "--out", dir.resolve("b"), "-t", "1", "--breadth-first");
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        String err = r.err();
+        int first = err.indexOf("cell 0002 "), second = err.indexOf("cell 0001 ");
+        assertThat(first).as(err).isPositive();
+        assertThat(second).as(err).isGreaterThan(first);
+        assertThat(err).contains("cell 0002 (2/4): constraint.radiusDeg=40, repeat 1");
+    }
+
+    @Test
     void badSweepsAreOneLineWithExitCode3(@TempDir Path dir) {
         Path unknown = CliRun.write(dir, "u.json", sweep("[{\"key\": \"limb.axis\", \"values\": [\"X\"]}]",
                 ", \"repeat\": 2"));

@@ -102,6 +102,28 @@ class SweepRunTest {
     }
 
     @Test
+    void breadthFirstRunsRepeatByRepeatAndGivesTheSameDirectory(@TempDir Path dir) throws Exception {
+        Sweep s = TinySweeps.tiny();
+        run(s, dir.resolve("all"), Shard.ALL, 1);
+        List<String> started = new java.util.ArrayList<>();
+        SweepListener order = new SweepListener() {
+            @Override
+            public void cellStarted(SweepCell c, int from) {
+                started.add(c.id() + " repeat " + c.repeat());
+            }
+        };
+        SweepRun.Outcome o = SweepRun.run(s, dir.resolve("breadth"), Shard.ALL, 2, false, true, order,
+                new RunControl());
+        assertThat(o).isEqualTo(new SweepRun.Outcome(4, 0, 4, false));
+        assertThat(started).containsExactly("0000 repeat 1", "0002 repeat 1", "0001 repeat 2", "0003 repeat 2");
+        assertThat(TinySweeps.content(dir.resolve("breadth"))).isEqualTo(TinySweeps.content(dir.resolve("all")));
+        // within a shard too: shard 2 of 2 holds cells 1 and 3, both repeat 2, in index order
+        started.clear();
+        SweepRun.run(s, dir.resolve("shard"), new Shard(2, 2), 1, false, true, order, new RunControl());
+        assertThat(started).containsExactly("0001 repeat 2", "0003 repeat 2");
+    }
+
+    @Test
     void aStoppedSweepResumesToTheUninterruptedBytes(@TempDir Path dir) throws Exception {
         Sweep s = TinySweeps.tiny();
         run(s, dir.resolve("all"), Shard.ALL, 1);

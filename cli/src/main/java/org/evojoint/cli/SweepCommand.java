@@ -48,6 +48,12 @@ final class SweepCommand implements Callable<Integer> {
             description = "The number of shards of a SLURM array job (instead of SLURM_ARRAY_TASK_COUNT).")
     Integer shardCount;
 
+    @Option(names = "--breadth-first",
+            description = "Run repeat 1 of every combination, then repeat 2, and so on, instead of the cells in"
+                    + " index order: a study stopped early then has as many repeats of every combination."
+                    + " Results do not depend on it.")
+    boolean breadthFirst;
+
     @Option(names = {"-f", "--force"},
             description = "Use DIR even if it holds another sweep or other files, and start every cell of the"
                     + " shard anew.")
@@ -72,7 +78,7 @@ final class SweepCommand implements Callable<Integer> {
         Runtime.getRuntime().addShutdownHook(hook);
         SweepRun.Outcome o;
         try {
-            o = SweepRun.run(sweep, out, s, threads, force,
+            o = SweepRun.run(sweep, out, s, threads, force, breadthFirst,
                     progress == null ? SweepListener.NONE : progress, new RunControl());
         } catch (SweepRun.OccupiedException | SweepRun.InUseException | RunDirectory.LockedException
                  | RunDirectory.NotEmptyException e) {

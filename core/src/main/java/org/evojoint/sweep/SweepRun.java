@@ -77,6 +77,17 @@ public final class SweepRun {
      */
     public static Outcome run(Sweep sweep, Path dir, Shard shard, int threads, boolean force, SweepListener listener,
                               RunControl control) throws InterruptedException {
+        return run(sweep, dir, shard, threads, force, false, listener, control);
+    }
+
+    /**
+     * As {@link #run(Sweep, Path, Shard, int, boolean, SweepListener, RunControl)}; with {@code breadthFirst} the
+     * shard's cells run repeat by repeat (repeat 1 of every combination, then repeat 2, ...) instead of in index
+     * order, so that a study stopped early holds the same number of repeats of every combination. The order
+     * changes when a cell runs, never what it computes.
+     */
+    public static Outcome run(Sweep sweep, Path dir, Shard shard, int threads, boolean force, boolean breadthFirst,
+                              SweepListener listener, RunControl control) throws InterruptedException {
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
             throw new OutputPathException(dir, "exists and is not a directory; give a directory for the sweep");
         }
@@ -94,13 +105,17 @@ public final class SweepRun {
                     AtomicFiles.writeString(dir.resolve(SWEEP_FILE), sweep.json());
                 }
             }
-            return runCells(sweep, dir, shard, threads, force, listener, control);
+            return runCells(sweep, dir, shard, threads, force, breadthFirst, listener, control);
         }
     }
 
     private static Outcome runCells(Sweep sweep, Path dir, Shard shard, int threads, boolean force,
-                                    SweepListener listener, RunControl control) throws InterruptedException {
-        List<SweepCell> mine = sweep.cells().stream().filter(c -> shard.contains(c.index())).toList();
+                                    boolean breadthFirst, SweepListener listener, RunControl control)
+            throws InterruptedException {
+        java.util.Comparator<SweepCell> order = breadthFirst
+                ? java.util.Comparator.comparingInt(SweepCell::repeat).thenComparingInt(SweepCell::index)
+                : java.util.Comparator.comparingInt(SweepCell::index);
+        List<SweepCell> mine = sweep.cells().stream().filter(c -> shard.contains(c.index())).sorted(order).toList();
         int done = 0;
         long generations = 0, doneGenerations = 0;
         for (SweepCell c : mine) {
