@@ -10,6 +10,8 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
+import org.evojoint.constraint.Joint;
+import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
@@ -17,6 +19,7 @@ import org.evojoint.dataset.Pca;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.dataset.TargetHemisphere;
+import org.evojoint.io.Checks;
 import org.evojoint.io.Json;
 
 import picocli.CommandLine.Command;
@@ -62,7 +65,8 @@ final class DatasetCommand implements Callable<Integer> {
         PrintWriter w = spec.commandLine().getOut();
         Pca pca = data.totalSize() >= 2 ? Pca.of(data.all()) : null; // a valid configuration may ask for 1 pattern
         if (json) {
-            w.print(Json.write(summaryJson(data, pca)));
+            w.print(Json.write(summaryJson(data, pca, rc.joint(),
+                    rc.dataset().boundaryFocus().orElse(null))));
         } else {
             printSummary(w, rc, data, pca);
             w.println("wrote " + out);
@@ -80,6 +84,9 @@ final class DatasetCommand implements Callable<Integer> {
             row(w, s.label(), data.split(s), data.excluded(s));
         }
         row(w, "all", data.all(), data.totalExcluded());
+        if (rc.dataset().boundaryFocus().isPresent()) {
+            nearRows(w, rc, data, rc.dataset().boundaryFocus().get());
+        }
         if (pca == null) {
             w.println("PCA of the inputs: not computed, it needs at least 2 patterns");
         } else {
@@ -95,12 +102,35 @@ final class DatasetCommand implements Callable<Integer> {
         return h == TargetHemisphere.INPUT ? "" : " on the " + h.label() + " hemisphere";
     }
 
+    /**
+     * The patterns near the boundary per split, printed only with {@code dataset.boundaryShare} so that the
+     * summaries of other configurations read as before.
+     */
+    private static void nearRows(PrintWriter w, RunConfig rc, Dataset data, BoundaryFocus focus) {
+        w.printf(Locale.ROOT, "near the boundary (within %s deg; dataset.boundaryShare %s sets the train split's"
+                + " share, the others are as sampled):%n", Checks.format(focus.bandDeg()),
+                Checks.format(focus.share()));
+        w.printf(Locale.ROOT, "  %-10s %9s %9s %9s%n", "split", "patterns", "near", "share");
+        int all = 0;
+        for (Split s : Split.values()) {
+            int near = focus.countNear(rc.joint(), data.split(s));
+            all += near;
+            nearRow(w, s.label(), data.split(s).size(), near);
+        }
+        nearRow(w, "all", data.totalSize(), all);
+    }
+
+    private static void nearRow(PrintWriter w, String label, int size, int near) {
+        w.printf(Locale.ROOT, "  %-10s %9d %9d %8.2f%%%n", label, size, near, size == 0 ? 0.0 : 100.0 * near / size);
+    }
+
     private static void row(PrintWriter w, String label, PatternSet set, int excluded) {
         w.printf(Locale.ROOT, "  %-10s %9d %9d %8.2f%% %9d%n", label, set.size(), set.invalidCount(),
                 set.isEmpty() ? 0.0 : 100 * set.invalidShare(), excluded);
     }
 
-    private ObjectNode summaryJson(Dataset data, Pca pca) {
+    /** The summary; with a boundary focus ({@code focus} not null) each split's count of near patterns too. */
+    private ObjectNode summaryJson(Dataset data, Pca pca, Joint joint, BoundaryFocus focus) {
         ObjectNode o = JsonNodeFactory.instance.objectNode();
         o.put("out", out.toString());
         ObjectNode splits = o.putObject("splits");
@@ -110,6 +140,9 @@ final class DatasetCommand implements Callable<Integer> {
             e.put("patterns", set.size());
             e.put("invalid", set.invalidCount());
             e.put("excluded", data.excluded(s));
+            if (focus != null) {
+                e.put("nearBoundary", focus.countNear(joint, set));
+            }
         }
         o.put("excluded", data.totalExcluded());
         o.set("pca", pca == null ? o.nullNode() : PcaReport.json(pca));

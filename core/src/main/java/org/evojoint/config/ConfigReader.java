@@ -3,11 +3,13 @@ package org.evojoint.config;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.OptionalDouble;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 
+import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
@@ -189,11 +191,29 @@ public final class ConfigReader {
         TargetHemisphere targetHemisphere = s.choice("targetHemisphere", d.targetHemisphere(),
                 TargetHemisphere.class);
         OptionalDouble share = s.optionalNumber("invalidShare");
+        Optional<BoundaryFocus> focus = boundaryFocus(s);
         long seed = s.integer("seed", d.seed());
         InputMode inputMode = s.choice("inputMode", d.inputMode(), InputMode.class);
         s.finish();
         return new DatasetSpec(sampler, train, validation, test, hemisphere, target, share, seed, inputMode,
-                targetHemisphere);
+                targetHemisphere, focus);
+    }
+
+    /**
+     * {@code boundaryShare} with its {@code boundaryBandDeg}, or empty when the share is absent (or null). A band
+     * without a share would do nothing, so it is refused; the writer writes it only with a share.
+     */
+    private static Optional<BoundaryFocus> boundaryFocus(JsonObjectReader s) {
+        OptionalDouble share = s.optionalNumber("boundaryShare");
+        OptionalDouble band = s.optionalNumber("boundaryBandDeg");
+        if (share.isEmpty()) {
+            if (band.isPresent()) {
+                throw s.fail("boundaryBandDeg", "needs dataset.boundaryShare: the band is where the training"
+                        + " split's share of patterns near the boundary is counted");
+            }
+            return Optional.empty();
+        }
+        return Optional.of(new BoundaryFocus(share.getAsDouble(), band.orElse(BoundaryFocus.DEFAULT_BAND_DEG)));
     }
 
     /** {@code [min, max]}, or null when absent; the range rule is {@link SamplerSpec.SwingTwist}'s. */

@@ -12,9 +12,10 @@ import org.evojoint.quaternion.Vec3;
 
 /**
  * Writes a resolved configuration with every default spelled out, in the same keys {@link ConfigReader}
- * reads, so that {@code read(write(c))} equals {@code c}. One exception: {@code dataset.targetHemisphere} is
- * written only when it is not its default, {@code input}, so that configurations, run directories and nets
- * written before the key existed are what is written now, byte for byte.
+ * reads, so that {@code read(write(c))} equals {@code c}. Exceptions: {@code dataset.targetHemisphere} is
+ * written only when it is not its default, {@code input}, and {@code dataset.boundaryShare} with its
+ * {@code boundaryBandDeg} only when a share is set, so that configurations, run directories and nets written
+ * before the keys existed are what is written now, byte for byte.
  */
 public final class ConfigWriter {
 
@@ -132,6 +133,8 @@ public final class ConfigWriter {
         } else {
             o.putNull("invalidShare");
         }
+        // written only when set, so that files written before the keys stay byte-identical
+        d.boundaryFocus().ifPresent(f -> o.put("boundaryShare", f.share()).put("boundaryBandDeg", f.bandDeg()));
         o.put("seed", d.seed());
         o.put("inputMode", d.inputMode().label());
         return o;

@@ -120,6 +120,15 @@ public final class Joint {
             return unique;
         }
 
+        /**
+         * The geodesic distance in radians from the last {@link #correction}'s endpoint to the nearest boundary
+         * point: the constraints answer it on both sides of the boundary, so it is the distance for a valid
+         * endpoint as well as for an invalid one.
+         */
+        public double lastDistance() {
+            return near.distance;
+        }
+
         /** The endpoint computed by the last {@link #correction}; a view, overwritten by the next call. */
         public double[] lastEndpoint() {
             return u;

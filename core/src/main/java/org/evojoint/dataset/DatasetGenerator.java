@@ -15,6 +15,10 @@ import org.evojoint.random.Rng;
  * of one split leaves the others unchanged. For every draw: sample {@code q}; compute its exact correction;
  * exclude (and count) invalid points without a unique nearest boundary point; when balancing, skip draws
  * whose class is already full; choose the input's hemisphere; compute the target from the chosen input.
+ *
+ * <p>Balancing is one {@link Quota} per split: by validity in every split ({@code invalidShare}), or by the
+ * distance to the boundary in the training split alone ({@link BoundaryFocus}). The validation and test splits
+ * of a boundary focus are therefore the ones drawn without it, bit for bit.
  */
 public final class DatasetGenerator {
 
@@ -53,21 +57,16 @@ public final class DatasetGenerator {
     private static PatternSet generateSplit(Joint joint, DatasetSpec spec, Split split, int[] excludedOut) {
         int size = spec.size(split);
         Rng rng = Rng.stream(spec.seed(), split.ordinal());
-        int wantInvalid = -1, wantValid = -1;
-        if (spec.invalidShare().isPresent()) {
-            wantInvalid = (int) Math.round(spec.invalidShare().getAsDouble() * size);
-            wantValid = size - wantInvalid;
-        }
+        Quota quota = Quota.of(spec, split, size);
         Joint.Corrector corrector = joint.newCorrector();
         PatternSet.Builder out = new PatternSet.Builder(size);
         double[] q = new double[4], k = new double[4], target = new double[4], corrected = new double[4];
-        int haveValid = 0, haveInvalid = 0, excluded = 0;
-        long draws = 0, drawnValid = 0, drawnInvalid = 0;
+        int excluded = 0;
+        long draws = 0;
         long budget = Math.max(MIN_BUDGET, DRAWS_PER_PATTERN * size);
         while (out.size() < size) {
             if (++draws % PROBE_DRAWS == 0) {
-                checkFeasible(spec, split, draws, budget, drawnValid, wantValid - haveValid, drawnInvalid,
-                        wantInvalid - haveInvalid, excluded);
+                checkFeasible(quota, split, draws, budget, excluded);
             }
             spec.sampler().sample(rng, joint, q);
             boolean valid = corrector.correction(q, 0, k, 0);
@@ -75,12 +74,8 @@ public final class DatasetGenerator {
                 excluded++;
                 continue;
             }
-            if (valid) {
-                drawnValid++;
-            } else {
-                drawnInvalid++;
-            }
-            if (wantValid >= 0 && (valid ? haveValid >= wantValid : haveInvalid >= wantInvalid)) {
+            boolean marked = quota != null && quota.marks(valid, corrector.lastDistance());
+            if (quota != null && !quota.draw(marked)) {
                 continue;
             }
             switch (spec.hemisphere()) {
@@ -99,11 +94,6 @@ public final class DatasetGenerator {
             }
             target(spec, q, k, corrected, target);
             out.add(q, target, valid);
-            if (valid) {
-                haveValid++;
-            } else {
-                haveInvalid++;
-            }
         }
         excludedOut[0] = excluded;
         return out.build();
@@ -130,33 +120,16 @@ public final class DatasetGenerator {
      * Refuses, early, a split that rejection sampling cannot fill within {@code budget} draws: extrapolates from
      * the rate at which each still-missing class has been drawn so far.
      */
-    private static void checkFeasible(DatasetSpec spec, Split split, long draws, long budget, long drawnValid,
-                                      int missingValid,
-                                      long drawnInvalid, int missingInvalid, int excluded) {
-        double needed = draws;
-        if (spec.invalidShare().isPresent()) {
-            if (missingValid > 0) {
-                needed = Math.max(needed, draws + missingValid * (double) draws / Math.max(drawnValid, 1));
-            }
-            if (missingInvalid > 0) {
-                needed = Math.max(needed, draws + missingInvalid * (double) draws / Math.max(drawnInvalid, 1));
-            }
-        }
+    private static void checkFeasible(Quota quota, Split split, long draws, long budget, int excluded) {
+        double needed = quota == null ? draws : quota.drawsNeeded(draws);
         if (needed <= budget && draws < budget) {
             return;
         }
-        if (spec.invalidShare().isEmpty()) {
+        if (quota == null) {
             throw new BalancingException(String.format("cannot generate the %s split: %d of %d draws were excluded"
                     + " (no unique nearest boundary point)", split.label(), excluded, draws));
         }
-        boolean validMissing = missingValid > 0 && (missingInvalid <= 0 || drawnValid <= drawnInvalid);
-        long drawnClass = validMissing ? drawnValid : drawnInvalid;
-        throw new BalancingException(String.format(java.util.Locale.ROOT,
-                "cannot balance the %s split to an invalid share of %s: only %.4f%% of draws are %s, so %d more %s"
-                        + " patterns would take about %.3g draws (the limit is %d)",
-                split.label(), spec.invalidShare().getAsDouble(), 100.0 * drawnClass / draws,
-                validMissing ? "valid" : "invalid", validMissing ? missingValid : missingInvalid,
-                validMissing ? "valid" : "invalid", needed, budget));
+        throw new BalancingException(quota.failure(split, draws, needed, budget));
     }
 
     /** {@link org.evojoint.quaternion.Quaternion#canonical()} in place. */

@@ -4,11 +4,15 @@ import static org.evojoint.io.Checks.intIn;
 import static org.evojoint.io.Checks.numberIn;
 import static org.evojoint.io.Checks.present;
 
+import java.util.Optional;
 import java.util.OptionalDouble;
+
+import org.evojoint.io.InvalidValueException;
 
 /**
  * What to generate (the {@code dataset} section of a configuration): the sampler, split sizes, input hemisphere,
- * target representation, optional balancing of the invalid share, the seed, and the networks' input mode.
+ * target representation, optional balancing of the invalid share or of the training split's share of patterns
+ * near the boundary, the seed, and the networks' input mode.
  * Immutable; the values validate themselves (messages name the {@code dataset} key), and {@link #toBuilder()}
  * changes single keys.
  *
@@ -21,10 +25,21 @@ import java.util.OptionalDouble;
  *                     patterns are the same either way
  * @param targetHemisphere which of the two quaternions of each corrected orientation the targets stand for
  *                     ({@link TargetHemisphere}); the inputs are the same either way
+ * @param boundaryFocus when present, the training split's exact share of patterns near the boundary
+ *                     ({@link BoundaryFocus}); the other splits are drawn as without it. Not with
+ *                     {@code invalidShare}: the two quotas would need a joint one over four classes
  */
 public record DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
                           TargetKind target, OptionalDouble invalidShare, long seed, InputMode inputMode,
-                          TargetHemisphere targetHemisphere) {
+                          TargetHemisphere targetHemisphere, Optional<BoundaryFocus> boundaryFocus) {
+
+    /** Without a boundary focus: every split as the sampler gives it (or balanced by {@code invalidShare}). */
+    public DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
+                       TargetKind target, OptionalDouble invalidShare, long seed, InputMode inputMode,
+                       TargetHemisphere targetHemisphere) {
+        this(sampler, train, validation, test, hemisphere, target, invalidShare, seed, inputMode, targetHemisphere,
+                Optional.empty());
+    }
 
     /** With targets on the input's hemisphere, {@link TargetHemisphere#INPUT}. */
     public DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
@@ -59,8 +74,13 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
         present("dataset.invalidShare", invalidShare);
         present("dataset.inputMode", inputMode);
         present("dataset.targetHemisphere", targetHemisphere);
+        present("dataset.boundaryShare", boundaryFocus);
         if (invalidShare.isPresent()) {
             numberIn("dataset.invalidShare", invalidShare.getAsDouble(), 0, 1);
+        }
+        if (invalidShare.isPresent() && boundaryFocus.isPresent()) {
+            throw new InvalidValueException("dataset.boundaryShare", "cannot be combined with dataset.invalidShare"
+                    + " (each fixes the training split's classes on its own); set one of them");
         }
     }
 
@@ -92,6 +112,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
         private long seed;
         private InputMode inputMode;
         private TargetHemisphere targetHemisphere;
+        private Optional<BoundaryFocus> boundaryFocus;
 
         private Builder(DatasetSpec d) {
             sampler = d.sampler;
@@ -104,6 +125,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
             seed = d.seed;
             inputMode = d.inputMode;
             targetHemisphere = d.targetHemisphere;
+            boundaryFocus = d.boundaryFocus;
         }
 
         /** The sampler, and with it the twist range of {@code swing-twist}. */
@@ -160,6 +182,18 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
             return this;
         }
 
+        /** The training split's exact share of patterns near the boundary. */
+        public Builder boundaryFocus(BoundaryFocus v) {
+            boundaryFocus = Optional.of(v);
+            return this;
+        }
+
+        /** No boundary focus: the training split's share near the boundary is whatever the sampler gives. */
+        public Builder noBoundaryFocus() {
+            boundaryFocus = Optional.empty();
+            return this;
+        }
+
         public Builder seed(long v) {
             seed = v;
             return this;
@@ -173,7 +207,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
 
         public DatasetSpec build() {
             return new DatasetSpec(sampler, train, validation, test, hemisphere, target, invalidShare, seed,
-                    inputMode, targetHemisphere);
+                    inputMode, targetHemisphere, boundaryFocus);
         }
     }
 }
