@@ -4,8 +4,10 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.OptionalDouble;
 
+import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
@@ -227,7 +229,10 @@ class ConfigRoundTripProperties {
                         .map(l -> new SamplerSpec.SwingTwist(Math.min(l.get(0), l.get(1)), Math.max(l.get(0), l.get(1)))));
         Arbitrary<OptionalDouble> shares = Arbitraries.oneOf(Arbitraries.just(OptionalDouble.empty()),
                 fullDoubles(0, 1).map(OptionalDouble::of), Arbitraries.of(0.0, 1.0).map(OptionalDouble::of));
-        return Builders.withBuilder(() -> new Object[9])
+        Arbitrary<BoundaryFocus> focuses = Arbitraries.oneOf(
+                Combinators.combine(fullDoubles(0, 1), fullDoubles(0, 90).filter(x -> x > 0)).as(BoundaryFocus::new),
+                Arbitraries.of(0.0, 1.0).map(share -> new BoundaryFocus(share, 90))).injectNull(0.4);
+        return Builders.withBuilder(() -> new Object[10])
                 .use(samplers).in((a, v) -> { a[0] = v; return a; })
                 .use(Arbitraries.integers().between(1, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[1] = v; return a; })
                 .use(Arbitraries.integers().between(0, DatasetSpec.MAX_SPLIT)).in((a, v) -> { a[2] = v; return a; })
@@ -237,8 +242,11 @@ class ConfigRoundTripProperties {
                 .use(shares).in((a, v) -> { a[6] = v; return a; })
                 .use(Arbitraries.longs()).in((a, v) -> { a[7] = v; return a; })
                 .use(Arbitraries.of(TargetHemisphere.class)).in((a, v) -> { a[8] = v; return a; })
+                .use(focuses).in((a, v) -> { a[9] = v; return a; })
+                // a boundary focus only without an invalid share: the two together are refused
                 .build(a -> new DatasetSpec((SamplerSpec) a[0], (int) a[1], (int) a[2], (int) a[3],
                         (HemisphereMode) a[4], (TargetKind) a[5], (OptionalDouble) a[6], (long) a[7],
-                        InputMode.SWING, (TargetHemisphere) a[8]));
+                        InputMode.SWING, (TargetHemisphere) a[8],
+                        ((OptionalDouble) a[6]).isPresent() ? Optional.empty() : Optional.ofNullable((BoundaryFocus) a[9])));
     }
 }
