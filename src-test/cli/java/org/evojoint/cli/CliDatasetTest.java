@@ -9,6 +9,9 @@ import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
 
+import org.evojoint.config.ConfigReader;
+import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.Split;
@@ -45,7 +48,39 @@ class CliDatasetTest {
                 .containsPattern("(?m)^  4\\s+\\S+\\s+[0-9.]+%\\s+\\(")
                 .contains("variance of the contributions: ")
                 .contains("seed 1")
+                .doesNotContain("near the boundary")
                 .endsWith("wrote " + out + System.lineSeparator());
+    }
+
+    @Test
+    void withABoundaryShareTheSummaryCountsTheNearPatternsOfEverySplit() throws Exception {
+        Path config = Files.writeString(dir.resolve("focus.json"), "{\"constraint\": {\"type\": \"cone\","
+                + " \"radiusDeg\": 20}, \"dataset\": {\"train\": 400, \"validation\": 100, \"test\": 200,"
+                + " \"boundaryShare\": 0.25, \"boundaryBandDeg\": 5}}");
+        Path out = dir.resolve("f.csv"), outJson = dir.resolve("f-json.csv");
+
+        CliRun text = CliRun.of("dataset", config, "--out", out);
+        CliRun json = CliRun.of("dataset", config, "--out", outJson, "--json");
+
+        assertThat(text.exitCode()).as(text.err()).isEqualTo(ExitCodes.OK);
+        Dataset d = DatasetCsv.read(out);
+        RunConfig rc = ConfigReader.read(config);
+        BoundaryFocus f = rc.dataset().boundaryFocus().orElseThrow();
+        int validation = f.countNear(rc.joint(), d.validation()), test = f.countNear(rc.joint(), d.test());
+        assertThat(text.out()).contains("near the boundary (within 5 deg; dataset.boundaryShare 0.25 sets the train"
+                        + " split's share, the others are as sampled):")
+                .containsPattern("(?m)^  split\\s+patterns\\s+near\\s+share$")
+                .containsPattern("(?m)^  train\\s+400\\s+100\\s+25.00%$")
+                .containsPattern("(?m)^  validation\\s+100\\s+" + validation + "\\s")
+                .containsPattern("(?m)^  test\\s+200\\s+" + test + "\\s")
+                .containsPattern("(?m)^  all\\s+700\\s+" + (100 + validation + test) + "\\s")
+                // the validity table is the one printed without the key
+                .containsPattern("(?m)^  train\\s+400\\s+" + d.train().invalidCount() + "\\s+[0-9.]+%\\s+0$");
+        assertThat(json.exitCode()).as(json.err()).isEqualTo(ExitCodes.OK);
+        JsonNode j = Json.parse(json.out());
+        assertThat(j.get("splits").get("train").get("nearBoundary").asInt()).isEqualTo(100);
+        assertThat(j.get("splits").get("validation").get("nearBoundary").asInt()).isEqualTo(validation);
+        assertThat(j.get("splits").get("test").get("nearBoundary").asInt()).isEqualTo(test);
     }
 
     @Test
@@ -113,6 +148,7 @@ class CliDatasetTest {
         assertThat(j.get("excluded").asInt()).isZero();
         assertThat(j.get("pca").get("patterns").asInt()).isEqualTo(2500);
         assertThat(j.get("pca").get("components")).hasSize(4);
+        assertThat(j.get("splits").get("train").has("nearBoundary")).isFalse();
     }
 
     /** A configuration may ask for a single pattern; the summary then has no PCA, which needs two. */

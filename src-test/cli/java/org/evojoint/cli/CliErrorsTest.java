@@ -40,8 +40,22 @@ class CliErrorsTest {
                 + " \"evolution\": {\"generations\": 1, \"population\": 2}}");
         Path smallSeed = file("smallseed.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
                 + " \"dataset\": {\"seed\": -99999999999999999999}}");
+        Path bandOnly = file("bandonly.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
+                + " \"dataset\": {\"boundaryBandDeg\": 5}}");
+        Path bothShares = file("bothshares.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
+                + " \"dataset\": {\"boundaryShare\": 0.5, \"invalidShare\": 0.5}}");
+        Path thinBand = file("thinband.json", "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20},"
+                + " \"dataset\": {\"boundaryShare\": 1, \"boundaryBandDeg\": 1e-5}}");
         Path good = CliRun.sample(CliRun.REGULAR);
         return Stream.of(
+                Arguments.of("a boundary band without a share", ExitCodes.BAD_INPUT,
+                        new Object[] {"dataset", bandOnly, "--out", out},
+                        bandOnly + ": dataset.boundaryBandDeg: needs dataset.boundaryShare"),
+                Arguments.of("both shares", ExitCodes.BAD_INPUT, new Object[] {"dataset", bothShares, "--out", out},
+                        bothShares + ": dataset.boundaryShare: cannot be combined with dataset.invalidShare"),
+                Arguments.of("a boundary band no draw reaches", ExitCodes.BAD_INPUT,
+                        new Object[] {"dataset", thinBand, "--out", out},
+                        "cannot give the train split a dataset.boundaryShare of 1 within dataset.boundaryBandDeg"),
                 Arguments.of("NaN in a configuration", ExitCodes.BAD_INPUT,
                         new Object[] {"dataset", nan, "--out", out}, "JSON has no NaN or Infinity; constraint.radiusDeg"),
                 Arguments.of("evolution without validation patterns", ExitCodes.BAD_INPUT,

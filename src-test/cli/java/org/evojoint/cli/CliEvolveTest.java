@@ -12,6 +12,7 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.experiment.TrainingRun;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.Test;
@@ -160,5 +161,35 @@ class CliEvolveTest {
         assertThat(r.out()).containsPattern("trained 3 hidden nodes, 24 links for 20 epochs in [0-9.]+ s; training MSE")
                 .containsPattern("(?m)^  validation\\s+30\\s");
         assertThat(Files.readAllLines(tmp.resolve("t").resolve("training.csv"))).hasSize(1 + 21);
+    }
+
+    @Test
+    void aNetTrainedWithABoundaryShareRecordsItAndEvalWarnsAsForOneTrainedWithout(@TempDir Path tmp)
+            throws Exception {
+        // fed the orientation itself, so that eval reads the training domain from the net's provenance
+        String plain = TINY.replace("\"seed\": 5}", "\"seed\": 5, \"inputMode\": \"quaternion\"}");
+        Path config = CliRun.write(tmp, "focus.json", plain.replace("\"seed\": 5,",
+                "\"seed\": 5, \"boundaryShare\": 0.5, \"boundaryBandDeg\": 8,"));
+        Path plainConfig = CliRun.write(tmp, "plain.json", plain);
+        Path dir = tmp.resolve("focus"), plainDir = tmp.resolve("plain"), csv = tmp.resolve("d.csv");
+
+        CliRun train = CliRun.of("train", config, "--out", dir);
+        CliRun trainPlain = CliRun.of("train", plainConfig, "--out", plainDir);
+        CliRun data = CliRun.of("dataset", config, "--out", csv);
+        CliRun eval = CliRun.of("eval", dir.resolve(TrainingRun.NET), "--data", csv);
+        CliRun evalPlain = CliRun.of("eval", plainDir.resolve(TrainingRun.NET), "--data", csv);
+
+        assertThat(train.exitCode()).as(train.err()).isZero();
+        assertThat(trainPlain.exitCode()).as(trainPlain.err()).isZero();
+        JsonNode recorded = Json.readTree(dir.resolve(TrainingRun.NET)).get("provenance").get("config").get("dataset");
+        assertThat(recorded.get("boundaryShare").asDouble()).isEqualTo(0.5);
+        assertThat(recorded.get("boundaryBandDeg").asDouble()).isEqualTo(8);
+        assertThat(Files.readString(dir.resolve(EvolutionRun.CONFIG))).contains("\"boundaryShare\" : 0.5");
+        assertThat(Files.readString(plainDir.resolve(EvolutionRun.CONFIG))).doesNotContain("boundary");
+        assertThat(data.exitCode()).as(data.err()).isZero();
+        assertThat(eval.exitCode()).as(eval.err()).isZero();
+        assertThat(evalPlain.exitCode()).as(evalPlain.err()).isZero();
+        assertThat(eval.err().replace(dir.toString(), "NET")).isEqualTo(evalPlain.err().replace(plainDir.toString(),
+                "NET"));
     }
 }

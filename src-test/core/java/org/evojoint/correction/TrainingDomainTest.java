@@ -64,6 +64,23 @@ class TrainingDomainTest {
     }
 
     @Test
+    void aBoundaryShareInTheProvenanceChangesNothingAboutTheDomain() throws Exception {
+        // the share reweights the training split within the sampler's support: the same inputs are outside
+        String dataset = "{\"sampler\": \"swing-twist\", \"twistRangeDeg\": [-45, 45], \"hemisphere\": \"both\"";
+        NetFile plain = net(InputMode.QUATERNION, dataset + "}");
+        NetFile focused = net(InputMode.QUATERNION, dataset + ", \"boundaryShare\": 0.5, \"boundaryBandDeg\": 5}");
+        Quaternion far = SWING.multiply(Quaternion.fromAxisAngle(Vec3.Y, Math.toRadians(60)));
+
+        assertThat(ConfigReader.fromJson(focused.provenance().get("config")).dataset().boundaryFocus()).isPresent();
+        assertThat(TrainingDomain.of(focused)).isEqualTo(TrainingDomain.of(plain));
+        assertThat(TrainingDomain.of(focused).known()).isTrue();
+        TrainingDomain.Counter c = count(focused, SWING, TWISTED, far, far.negate());
+        assertThat(c.twisted()).isEqualTo(2);
+        assertThat(c.warning("net.json")).isEqualTo(count(plain, SWING, TWISTED, far, far.negate()).warning("net.json"))
+                .doesNotContain("boundary");
+    }
+
+    @Test
     void theTrainedTwistRangeAndHemisphereCount() throws Exception {
         NetFile nf = net(InputMode.QUATERNION,
                 "{\"sampler\": \"swing-twist\", \"twistRangeDeg\": [-45, 45], \"hemisphere\": \"both\"}");

@@ -15,6 +15,9 @@ import org.junit.jupiter.api.io.TempDir;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.BoundaryFocus;
+import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.family.Family;
 import org.evojoint.family.FamilyGenerator;
 import org.evojoint.family.FamilyJoint;
@@ -184,5 +187,35 @@ class SweepCoVaryTest {
             assertThat(c.config().dataset().toBuilder().seed(regular.dataset().seed()).build())
                     .isEqualTo(regular.dataset());
         }
+    }
+
+    @Test
+    void aBoundaryShareAblationComparesItsLevelsOnTheSameValidationAndTestSplits() {
+        Sweep s = Sweep.of(parse("[{\"keys\": [\"dataset.boundaryShare\", \"dataset.boundaryBandDeg\"], \"values\":"
+                + " [[null, null], [0.3, 5], [0.6, 5]]}, {\"key\": \"dataset.train\", \"values\": [200]}]",
+                ", \"repeats\": 2"));
+        assertThat(s.cells()).hasSize(6);
+        assertThat(s.cells().get(0).config().dataset().boundaryFocus()).isEmpty();
+        assertThat(s.cells().get(3).config().dataset().boundaryFocus()).contains(new BoundaryFocus(0.3, 5));
+        assertThat(s.describe(s.cells().get(5)))
+                .isEqualTo("dataset.boundaryShare=0.6, dataset.boundaryBandDeg=5, dataset.train=200");
+        for (int repeat = 0; repeat < 2; repeat++) {
+            RunConfig natural = s.cells().get(repeat).config();
+            Dataset base = DatasetGenerator.generate(natural.joint(), natural.dataset());
+            for (int level = 1; level < 3; level++) {
+                RunConfig c = s.cells().get(2 * level + repeat).config();
+                BoundaryFocus f = c.dataset().boundaryFocus().orElseThrow();
+                Dataset d = DatasetGenerator.generate(c.joint(), c.dataset());
+                assertThat(f.countNear(c.joint(), d.train())).isEqualTo(f.nearCount(200));
+                assertThat(d.validation()).as("level %d, repeat %d", level, repeat).isEqualTo(base.validation());
+                assertThat(d.test()).as("level %d, repeat %d", level, repeat).isEqualTo(base.test());
+            }
+        }
+        assertThat(Sweep.of(SweepReader.parse(s.json(), null)).json()).isEqualTo(s.json());
+
+        SweepSpec bandOnly = parse("[{\"key\": \"dataset.boundaryBandDeg\", \"values\": [5]}]", ", \"repeats\": 1");
+        assertThatThrownBy(() -> Sweep.of(bandOnly)).isInstanceOf(InvalidValueException.class).hasMessage(
+                "cell 0000 (dataset.boundaryBandDeg=5): dataset.boundaryBandDeg: needs dataset.boundaryShare: the band"
+                        + " is where the training split's share of patterns near the boundary is counted");
     }
 }
