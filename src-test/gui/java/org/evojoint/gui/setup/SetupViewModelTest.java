@@ -17,6 +17,7 @@ import org.evojoint.config.ConstraintConfig;
 import org.evojoint.config.EvolutionConfig;
 import org.evojoint.config.RunConfig;
 import org.evojoint.config.TrainingConfig;
+import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
@@ -470,6 +471,65 @@ class SetupViewModelTest {
 
     private static ConstraintConfig.Polygon polygon(SetupViewModel m) {
         return (ConstraintConfig.Polygon) m.config().orElseThrow().constraint();
+    }
+
+    @Test
+    void theBoundaryShareAndItsBandReachTheConfigurationAndReadBackFromAFile() throws Exception {
+        SetupViewModel m = new SetupViewModel();
+        DatasetFields d = m.dataset();
+        assertThat(d.boundaryShareProperty().get()).isNull();
+        assertThat(d.boundaryBandDegProperty().get()).isEqualTo(BoundaryFocus.DEFAULT_BAND_DEG);
+        // a band alone is kept, but without a share it is not part of the configuration
+        d.boundaryBandDegProperty().set(4);
+        assertThat(m.config().orElseThrow().dataset().boundaryFocus()).isEmpty();
+        assertThat(m.commitOptionalNumber("dataset.boundaryShare", "0.35", d.boundaryShareProperty())).isTrue();
+
+        RunConfig built = m.config().orElseThrow();
+        assertThat(built.dataset().boundaryFocus()).contains(new BoundaryFocus(0.35, 4));
+        assertThat(built).isEqualTo(SetupViewModel.DEFAULT.toBuilder()
+                .dataset(x -> x.boundaryFocus(new BoundaryFocus(0.35, 4))).build());
+        assertThat(m.dirtyProperty().get()).isTrue();
+        Path file = tmp.resolve("focus.json");
+        assertThat(m.save(file)).isTrue();
+        assertThat(ConfigReader.read(file)).isEqualTo(built);
+
+        SetupViewModel loaded = new SetupViewModel();
+        assertThat(loaded.load(file)).isTrue();
+        assertThat(loaded.dataset().boundaryShareProperty().get()).isEqualTo(0.35);
+        assertThat(loaded.dataset().boundaryBandDegProperty().get()).isEqualTo(4);
+        assertThat(loaded.config()).contains(built);
+        loaded.resetDataset();
+        assertThat(loaded.dataset().boundaryShareProperty().get()).isNull();
+        assertThat(loaded.dataset().boundaryBandDegProperty().get()).isEqualTo(10);
+
+        // a blank share is none again; the band stays for the next share
+        assertThat(m.commitOptionalNumber("dataset.boundaryShare", "", d.boundaryShareProperty())).isTrue();
+        assertThat(m.config().orElseThrow().dataset().boundaryFocus()).isEmpty();
+        assertThat(d.boundaryBandDegProperty().get()).isEqualTo(4);
+    }
+
+    @Test
+    void theBoundaryKeysGiveTheCliMessages() {
+        ObjectNode both = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+        ((ObjectNode) both.get("dataset")).put("invalidShare", 0.5).put("boundaryShare", 0.5);
+        ObjectNode band = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+        ((ObjectNode) band.get("dataset")).put("boundaryShare", 0.5).put("boundaryBandDeg", 95);
+        ObjectNode share = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+        ((ObjectNode) share.get("dataset")).put("boundaryShare", 2);
+
+        SetupViewModel m = new SetupViewModel();
+        m.invalidShareProperty().set(0.5);
+        m.dataset().boundaryShareProperty().set(0.5);
+        assertThat(m.errors()).containsOnlyKeys("dataset.boundaryShare");
+        assertThat(m.errors().values()).containsExactly(messageOf(both.toString()));
+        m.invalidShareProperty().set(null);
+        m.dataset().boundaryBandDegProperty().set(95);
+        assertThat(m.errors().values()).containsExactly(messageOf(band.toString()));
+        m.dataset().boundaryBandDegProperty().set(10);
+        m.dataset().boundaryShareProperty().set(2.0);
+        assertThat(m.errors().values()).containsExactly(messageOf(share.toString()));
+        m.dataset().boundaryShareProperty().set(0.5);
+        assertThat(m.errors()).isEmpty();
     }
 
     private static String messageOf(String json) {

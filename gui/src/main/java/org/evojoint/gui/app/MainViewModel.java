@@ -97,7 +97,8 @@ public final class MainViewModel {
                 s.coneRadiusDegProperty(), s.polygonCenterProperty(), s.vertices(), s.dataset().samplerKindProperty(),
                 s.dataset().twistMinDegProperty(), s.dataset().twistMaxDegProperty(),
                 s.trainProperty(), s.validationProperty(), s.testProperty(), s.hemisphereProperty(), s.targetProperty(),
-                s.inputModeProperty(), s.invalidShareProperty(), s.datasetSeedProperty()};
+                s.inputModeProperty(), s.invalidShareProperty(), s.dataset().boundaryShareProperty(),
+                s.dataset().boundaryBandDegProperty(), s.datasetSeedProperty()};
     }
 
     // ---- opening

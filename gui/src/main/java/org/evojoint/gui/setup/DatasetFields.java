@@ -12,6 +12,7 @@ import javafx.beans.property.SimpleIntegerProperty;
 import javafx.beans.property.SimpleLongProperty;
 import javafx.beans.property.SimpleObjectProperty;
 
+import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.HemisphereMode;
 import org.evojoint.dataset.InputMode;
@@ -21,7 +22,8 @@ import org.evojoint.dataset.TargetKind;
 
 /**
  * Every key of the {@code dataset} section as a property, for {@link SetupViewModel}. The sampler is its kind
- * and the twist range of {@code swing-twist}, which is kept while another sampler is chosen. {@link #show} sets
+ * and the twist range of {@code swing-twist}, which is kept while another sampler is chosen; the boundary band is
+ * likewise kept while there is no boundary share. {@link #show} sets
  * them from a section and {@link #build} makes the section from them through core's builder, which checks them
  * with the CLI's messages.
  */
@@ -42,6 +44,10 @@ public final class DatasetFields {
     private final ObjectProperty<InputMode> inputMode = new SimpleObjectProperty<>(this, "inputMode");
     /** Null: no balancing (the share is whatever the sampler gives). */
     private final ObjectProperty<Double> invalidShare = new SimpleObjectProperty<>(this, "invalidShare");
+    /** Null: no boundary focus (the training split's share near the boundary is whatever the sampler gives). */
+    private final ObjectProperty<Double> boundaryShare = new SimpleObjectProperty<>(this, "boundaryShare");
+    /** {@code dataset.boundaryBandDeg}, kept while there is no share (the file has it only with one). */
+    private final DoubleProperty boundaryBandDeg = new SimpleDoubleProperty(this, "boundaryBandDeg");
     private final LongProperty seed = new SimpleLongProperty(this, "seed");
 
     DatasetFields() {
@@ -50,7 +56,7 @@ public final class DatasetFields {
     /** Every property, for a listener on all of them. */
     List<Observable> observables() {
         return List.of(samplerKind, twistMinDeg, twistMaxDeg, swingSpan, train, validation, test, hemisphere, target,
-                targetHemisphere, inputMode, invalidShare, seed);
+                targetHemisphere, inputMode, invalidShare, boundaryShare, boundaryBandDeg, seed);
     }
 
     void show(DatasetSpec d) {
@@ -68,6 +74,8 @@ public final class DatasetFields {
         targetHemisphere.set(d.targetHemisphere());
         inputMode.set(d.inputMode());
         invalidShare.set(d.invalidShare().isPresent() ? d.invalidShare().getAsDouble() : null);
+        boundaryShare.set(d.boundaryFocus().map(BoundaryFocus::share).orElse(null));
+        boundaryBandDeg.set(d.boundaryFocus().map(BoundaryFocus::bandDeg).orElse(BoundaryFocus.DEFAULT_BAND_DEG));
         seed.set(d.seed());
     }
 
@@ -77,7 +85,9 @@ public final class DatasetFields {
                 .validation(validation.get()).test(test.get()).hemisphere(hemisphere.get()).target(target.get())
                 .targetHemisphere(targetHemisphere.get()).inputMode(inputMode.get()).seed(seed.get());
         Double share = invalidShare.get();
-        return (share == null ? b.unbalanced() : b.invalidShare(share)).build();
+        Double nearShare = boundaryShare.get();
+        (share == null ? b.unbalanced() : b.invalidShare(share)).noBoundaryFocus();
+        return (nearShare == null ? b : b.boundaryFocus(new BoundaryFocus(nearShare, boundaryBandDeg.get()))).build();
     }
 
     private SamplerSpec sampler() {
@@ -107,5 +117,9 @@ public final class DatasetFields {
     public ObjectProperty<InputMode> inputModeProperty() { return inputMode; }
     /** The exact invalid share of every split; null for none (no balancing). */
     public ObjectProperty<Double> invalidShareProperty() { return invalidShare; }
+    /** The training split's exact share of patterns near the boundary; null for none. */
+    public ObjectProperty<Double> boundaryShareProperty() { return boundaryShare; }
+    /** {@code dataset.boundaryBandDeg}: the band of the boundary share, degrees; used only with a share. */
+    public DoubleProperty boundaryBandDegProperty() { return boundaryBandDeg; }
     public LongProperty seedProperty() { return seed; }
 }

@@ -259,6 +259,39 @@ class SetupPaneTest {
         assertThat(sheet.getValue()).isEqualTo(TargetHemisphere.INPUT);
     }
 
+    @Test
+    void theBoundaryShareIsTypedInTheFormAndItsBandIsEditableOnlyWithIt(FxRobot robot) {
+        TextField share = robot.lookup("#dataset-boundaryShare").queryAs(TextField.class);
+        TextField band = robot.lookup("#dataset-boundaryBandDeg").queryAs(TextField.class);
+        assertThat(share.getText()).isEmpty();
+        assertThat(band.getText()).isEqualTo("10");
+        assertThat(band.isDisabled()).isTrue();
+        assertThat(share.getTooltip().getText()).startsWith("dataset.boundaryShare: when set, the exact share of the"
+                + " training split's patterns").contains("default null");
+        assertThat(robot.lookup("#dataset-boundaryBandDeg-default").queryAs(Label.class).getText())
+                .isEqualTo("default 10");
+
+        robot.interact(share::requestFocus);
+        robot.write("0.4").type(KeyCode.ENTER);
+        assertThat(band.isDisabled()).isFalse();
+        robot.interact(band::requestFocus);
+        robot.interact(band::selectAll);
+        robot.write("6").type(KeyCode.ENTER);
+        assertThat(model.config().orElseThrow().dataset().boundaryFocus())
+                .contains(new org.evojoint.dataset.BoundaryFocus(0.4, 6));
+        assertThat(model.dirtyProperty().get()).isTrue();
+
+        robot.interact(band::selectAll);
+        robot.write("0").type(KeyCode.ENTER);
+        assertThat(robot.lookup("#dataset-boundaryBandDeg-error").queryAs(Label.class).getText())
+                .isEqualTo("dataset.boundaryBandDeg: must be in (0, 90], got 0");
+        robot.interact(() -> model.resetDataset());
+        assertThat(share.getText()).isEmpty();
+        assertThat(band.getText()).isEqualTo("10");
+        assertThat(band.isDisabled()).isTrue();
+        assertThat(model.validProperty().get()).isTrue();
+    }
+
     /** The repository's samples/, found upwards from the working directory. */
     static Path samples() {
         for (Path p = Path.of("").toAbsolutePath(); p != null; p = p.getParent()) {

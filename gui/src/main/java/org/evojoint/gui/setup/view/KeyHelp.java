@@ -53,6 +53,12 @@ public final class KeyHelp {
                         + " canonical (datasets.md)")),
         entry("dataset.invalidShare", new Help("number in [0, 1] or null", "null",
                 "when set, the exact share of invalid patterns in every split")),
+        entry("dataset.boundaryShare", new Help("number in [0, 1] or null", "null",
+                "when set, the exact share of the training split's patterns whose limb endpoint lies within"
+                        + " boundaryBandDeg of the boundary, on either side; validation and test as sampled; not with"
+                        + " invalidShare (datasets.md)")),
+        entry("dataset.boundaryBandDeg", new Help("number, degrees, in (0, 90]", "10",
+                "the band of boundaryShare; only with boundaryShare")),
         entry("dataset.seed", new Help("integer (64-bit)", "1", "the dataset's random seed")),
         entry("dataset.inputMode", new Help("\"swing\", \"quaternion\"", "\"swing\"",
                 "what the networks are fed for an orientation q: its swing about the limb axis, or q itself (the "

@@ -71,6 +71,10 @@ final class SetupSections {
         f.choice("dataset.inputMode", "Input mode", m.inputModeProperty(), InputMode.values());
         f.optionalNumber("dataset.invalidShare", "Invalid share", m.invalidShareProperty(),
                 "none: as sampled (no balancing)");
+        f.optionalNumber("dataset.boundaryShare", "Boundary share (train)", m.dataset().boundaryShareProperty(),
+                "none: as sampled");
+        f.number("dataset.boundaryBandDeg", "Boundary band (deg)", m.dataset().boundaryBandDegProperty())
+                .disableProperty().bind(m.dataset().boundaryShareProperty().isNull());
         f.longInteger("dataset.seed", "Seed", m.datasetSeedProperty());
         f.wide(reset("reset-dataset", "Reset to the defaults", m::resetDataset));
         return pane("Dataset", "section-dataset", f);
