@@ -31,7 +31,8 @@ import picocli.CommandLine.Model.CommandSpec;
 /** {@code evojoint dataset CONFIG.json --out FILE.csv}: generates every split into one CSV. */
 @Command(name = "dataset", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Generate the train, validation and test splits of a configuration's dataset into one CSV,"
-                + " and print a summary: counts, invalid share, excluded points, PCA of the inputs.")
+                + " and print a summary: counts, invalid share, excluded points, the patterns near the boundary"
+                + " (with dataset.boundaryShare), PCA of the inputs.")
 final class DatasetCommand implements Callable<Integer> {
 
     @Spec
