@@ -58,7 +58,8 @@ class ConfigBoundaryFocusTest {
 
     static Stream<Arguments> bad() {
         return Stream.of(
-                Arguments.of(withDataset("\"boundaryShare\": 1.5"), "dataset.boundaryShare", "must be in [0, 1], got 1.5"),
+                Arguments.of(withDataset("\"boundaryShare\": 1.5"), "dataset.boundaryShare",
+                        "must be in [0, 1], got 1.5"),
                 Arguments.of(withDataset("\"boundaryShare\": -0.5"), "dataset.boundaryShare", "got -0.5"),
                 Arguments.of(withDataset("\"boundaryShare\": \"half\""), "dataset.boundaryShare", "must be a number"),
                 Arguments.of(withDataset("\"boundaryShare\": 0.5, \"boundaryBandDeg\": 0"), "dataset.boundaryBandDeg",

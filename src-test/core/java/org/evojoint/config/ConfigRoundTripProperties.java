@@ -247,6 +247,7 @@ class ConfigRoundTripProperties {
                 .build(a -> new DatasetSpec((SamplerSpec) a[0], (int) a[1], (int) a[2], (int) a[3],
                         (HemisphereMode) a[4], (TargetKind) a[5], (OptionalDouble) a[6], (long) a[7],
                         InputMode.SWING, (TargetHemisphere) a[8],
-                        ((OptionalDouble) a[6]).isPresent() ? Optional.empty() : Optional.ofNullable((BoundaryFocus) a[9])));
+                        ((OptionalDouble) a[6]).isPresent() ? Optional.empty()
+                                : Optional.ofNullable((BoundaryFocus) a[9])));
     }
 }

@@ -3,6 +3,12 @@ package org.evojoint.dataset;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.catchThrowableOfType;
 
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.security.MessageDigest;
+import java.util.HexFormat;
+import java.util.OptionalDouble;
+
 import org.evojoint.constraint.Joint;
 import org.evojoint.quaternion.Vec3;
 import org.junit.jupiter.api.Test;
@@ -51,5 +57,27 @@ class DatasetBalancingTest {
         assertThat(e.getMessage()).contains("train split", "invalid share of " + share, "draws")
                 .doesNotContain("\n");
         assertThat(seconds).as("time to give up").isLessThan(5);
+    }
+
+    /**
+     * The SHA-256 of the CSV of balanced and unbalanced datasets, pinned when balancing became one quota per split
+     * beside the boundary focus: the invalid share's datasets are the ones generated before, bit for bit.
+     */
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({
+        "unbalanced both, -1, BOTH, 0be5e5000d231f083b20991c91e3482da6f016818dfb77a2ab1e42a69114fda7",
+        "share 0.5 as-sampled, 0.5, AS_SAMPLED, 26df2516835723551864075dfef4e6fc9c8ed2ec52fab74ff248ec0b5cb4a84e",
+        "share 0.2 canonical, 0.2, CANONICAL, f9ab5a0cc7585e739e997ec19e2eed35e74cdf36f60374de9c8217d9d4e13ed4"})
+    void balancedDatasetsAreTheOnesGeneratedBeforeTheBoundaryFocus(String what, double share, HemisphereMode h,
+                                                                   String sha256) throws Exception {
+        Joint joint = Fixtures.cone(new Vec3(0.2, 1, 0.1), 35);
+        DatasetSpec spec = new DatasetSpec(new SamplerSpec.Swing(), 300, 120, 90, h, TargetKind.CORRECTION,
+                share < 0 ? OptionalDouble.empty() : OptionalDouble.of(share), 77);
+        StringWriter w = new StringWriter();
+        DatasetCsv.write(DatasetGenerator.generate(joint, spec), w);
+        byte[] hash = MessageDigest.getInstance("SHA-256")
+                .digest(w.toString().getBytes(StandardCharsets.UTF_8));
+
+        assertThat(HexFormat.of().formatHex(hash)).isEqualTo(sha256);
     }
 }

@@ -35,7 +35,7 @@ class DatasetBoundaryFocusTest {
                 .boundaryFocus(new BoundaryFocus(share, bandDeg)).build();
     }
 
-    /** The cone's distance to the boundary, {@code |angle(u, centre) - radius|}, with {@code u = q a q*} by products. */
+    /** A cone's distance to its boundary, {@code |angle(u, centre) - radius|}, with {@code u = q a q*} by products. */
     private static double coneDistanceDeg(Quaternion q, Vec3 centre, double radiusDeg) {
         Quaternion u = q.multiply(new Quaternion(0, 0, 1, 0)).multiply(q.conjugate());
         double cos = (u.x() * centre.x() + u.y() * centre.y() + u.z() * centre.z())
@@ -114,9 +114,11 @@ class DatasetBoundaryFocusTest {
     void aShareOrABandOutOfRangeIsRefusedNamingItsKey() {
         assertThatThrownBy(() -> new BoundaryFocus(-0.1, 10)).isInstanceOf(InvalidValueException.class)
                 .hasMessage("dataset.boundaryShare: must be in [0, 1], got -0.1");
-        assertThatThrownBy(() -> new BoundaryFocus(1.5, 10)).hasMessage("dataset.boundaryShare: must be in [0, 1], got 1.5");
+        assertThatThrownBy(() -> new BoundaryFocus(1.5, 10))
+                .hasMessage("dataset.boundaryShare: must be in [0, 1], got 1.5");
         assertThatThrownBy(() -> new BoundaryFocus(Double.NaN, 10)).hasMessageStartingWith("dataset.boundaryShare: ");
-        assertThatThrownBy(() -> new BoundaryFocus(0.5, 0)).hasMessage("dataset.boundaryBandDeg: must be in (0, 90], got 0");
+        assertThatThrownBy(() -> new BoundaryFocus(0.5, 0))
+                .hasMessage("dataset.boundaryBandDeg: must be in (0, 90], got 0");
         assertThatThrownBy(() -> new BoundaryFocus(0.5, 90.5))
                 .hasMessage("dataset.boundaryBandDeg: must be in (0, 90], got 90.5");
         assertThatThrownBy(() -> new BoundaryFocus(0.5, -3)).hasMessageStartingWith("dataset.boundaryBandDeg: ");
@@ -146,8 +148,8 @@ class DatasetBoundaryFocusTest {
         assertThat((System.nanoTime() - start) / 1e9).as("seconds to give up").isLessThan(5);
         assertThat(e).isNotNull();
         assertThat(e.getMessage()).startsWith("cannot give the train split a dataset.boundaryShare of 0.999 within"
-                + " dataset.boundaryBandDeg 1.0E-4: only ").contains("of draws are near the boundary", "draws (the limit"
-                + " is 2000000); widen the band or lower the share").doesNotContain("\n");
+                + " dataset.boundaryBandDeg 1.0E-4: only ").contains("of draws are near the boundary",
+                "draws (the limit is 2000000); widen the band or lower the share").doesNotContain("\n");
     }
 
     @Test
