@@ -14,6 +14,7 @@ import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConfigWriter;
 import org.evojoint.config.Connectivity;
 import org.evojoint.config.ConstraintConfig;
+import org.evojoint.config.DeadZoneSpec;
 import org.evojoint.config.EvolutionConfig;
 import org.evojoint.config.RunConfig;
 import org.evojoint.config.TrainingConfig;
@@ -168,17 +169,38 @@ class SetupViewModelTest {
     }
 
     @Test
-    void theDeadZoneKeyIsKeptFromTheFile() throws Exception {
+    void theDeadZoneFieldsShowTheFilesZoneAndBuildIt() throws Exception {
         Path p = tmp.resolve("dead-zone.json");
         Files.writeString(p, "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 40},"
                 + " \"training\": {\"deadZone\": {\"percentile\": 99, \"ratio\": 3}}}");
         SetupViewModel m = new SetupViewModel();
+        assertThat(m.training().deadZonePercentileProperty().get()).isNull(); // the default: no zone
+        assertThat(m.config().orElseThrow().training().deadZone()).isEmpty();
         assertThat(m.load(p)).isTrue();
+        assertThat(m.training().deadZonePercentileProperty().get()).isEqualTo(99);
+        assertThat(m.training().deadZoneRatioProperty().get()).isEqualTo(3);
         m.generationsProperty().set(3);
-        m.training().hiddenProperty().set(7);
+        assertThat(m.config().orElseThrow().training().deadZone()).contains(new DeadZoneSpec(99, 3));
 
-        assertThat(m.config().orElseThrow().training().deadZone())
-                .contains(new org.evojoint.config.DeadZoneSpec(99, 3));
+        // a blank percentile is no zone; the ratio stays for the next zone
+        assertThat(m.commitOptionalNumber("training.deadZone.percentile", "", m.training()
+                .deadZonePercentileProperty())).isTrue();
+        assertThat(m.config().orElseThrow().training().deadZone()).isEmpty();
+        assertThat(m.training().deadZoneRatioProperty().get()).isEqualTo(3);
+        assertThat(m.commitOptionalNumber("training.deadZone.percentile", "99.5", m.training()
+                .deadZonePercentileProperty())).isTrue();
+        RunConfig built = m.config().orElseThrow();
+        assertThat(built.training().deadZone()).contains(new DeadZoneSpec(99.5, 3));
+        Path saved = tmp.resolve("saved.json");
+        assertThat(m.save(saved)).isTrue();
+        assertThat(ConfigReader.read(saved)).isEqualTo(built);
+
+        // out of range: the CLI's message, under the field's key
+        ObjectNode bad = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+        ((ObjectNode) bad.get("training")).putObject("deadZone").put("percentile", 40).put("ratio", 3);
+        m.training().deadZonePercentileProperty().set(40.0);
+        assertThat(m.errors()).containsOnlyKeys("training.deadZone.percentile");
+        assertThat(m.errors().values()).containsExactly(messageOf(bad.toString()));
     }
 
     @Test

@@ -1,6 +1,7 @@
 package org.evojoint.gui.setup;
 
 import java.util.List;
+import java.util.Optional;
 
 import javafx.beans.Observable;
 import javafx.beans.property.DoubleProperty;
@@ -10,6 +11,7 @@ import javafx.beans.property.SimpleDoubleProperty;
 import javafx.beans.property.SimpleIntegerProperty;
 import javafx.beans.property.SimpleObjectProperty;
 
+import org.evojoint.config.DeadZoneSpec;
 import org.evojoint.config.TrainingConfig;
 import org.evojoint.training.RpropSettings;
 import org.evojoint.training.RpropVariant;
@@ -35,6 +37,10 @@ public final class TrainingFields {
     private final ObjectProperty<WeightInit> weightInit = new SimpleObjectProperty<>(this, "weightInit");
     private final DoubleProperty initRange = new SimpleDoubleProperty(this, "initRange");
     private final IntegerProperty hidden = new SimpleIntegerProperty(this, "hidden");
+    /** {@code training.deadZone.percentile}; null: no dead zone. */
+    private final ObjectProperty<Double> deadZonePercentile = new SimpleObjectProperty<>(this, "deadZonePercentile");
+    /** {@code training.deadZone.ratio}, kept while there is no zone (the file has it only with one). */
+    private final DoubleProperty deadZoneRatio = new SimpleDoubleProperty(this, "deadZoneRatio");
 
     TrainingFields() {
     }
@@ -42,14 +48,12 @@ public final class TrainingFields {
     /** Every property, for a listener on all of them. */
     List<Observable> observables() {
         return List.of(algorithm, etaPlus, etaMinus, initialStep, minStep, maxStep, maxEpochs, stopError, stopMeasure,
-                weightInit, initRange, hidden);
+                weightInit, initRange, hidden, deadZonePercentile, deadZoneRatio);
     }
 
-    /** {@code training.deadZone}, which the form has no field for: kept as loaded so that saving keeps it. */
-    private java.util.Optional<org.evojoint.config.DeadZoneSpec> deadZone = java.util.Optional.empty();
-
     void show(TrainingConfig t) {
-        deadZone = t.deadZone();
+        deadZonePercentile.set(t.deadZone().map(DeadZoneSpec::percentile).orElse(null));
+        deadZoneRatio.set(t.deadZone().map(DeadZoneSpec::ratio).orElse(DeadZoneSpec.DEFAULT.ratio()));
         RpropSettings r = t.rprop();
         algorithm.set(r.variant());
         etaPlus.set(r.etaPlus());
@@ -70,7 +74,9 @@ public final class TrainingFields {
         return TrainingConfig.builder().algorithm(algorithm.get()).etaPlus(etaPlus.get()).etaMinus(etaMinus.get())
                 .initialStep(initialStep.get()).minStep(minStep.get()).maxStep(maxStep.get())
                 .maxEpochs(maxEpochs.get()).stopError(stopError.get()).stopMeasure(stopMeasure.get())
-                .weightInit(weightInit.get()).initRange(initRange.get()).hidden(hidden.get()).deadZone(deadZone)
+                .weightInit(weightInit.get()).initRange(initRange.get()).hidden(hidden.get())
+                .deadZone(deadZonePercentile.get() == null ? Optional.empty()
+                        : Optional.of(new DeadZoneSpec(deadZonePercentile.get(), deadZoneRatio.get())))
                 .build();
     }
 
@@ -86,4 +92,8 @@ public final class TrainingFields {
     public ObjectProperty<WeightInit> weightInitProperty() { return weightInit; }
     public DoubleProperty initRangeProperty() { return initRange; }
     public IntegerProperty hiddenProperty() { return hidden; }
+    /** Where the dead zone starts, a percentile of the validation split's valid turns; null for no zone. */
+    public ObjectProperty<Double> deadZonePercentileProperty() { return deadZonePercentile; }
+    /** The dead zone's end over its start; used only with a percentile. */
+    public DoubleProperty deadZoneRatioProperty() { return deadZoneRatio; }
 }

@@ -16,7 +16,9 @@ import org.junit.jupiter.api.Test;
 /** The tooltips say what the docs' key tables say, for every key they list. */
 class KeyHelpTest {
 
-    private static final Pattern ROW = Pattern.compile("^\\|\\s*`([A-Za-z]+)`\\s*\\|(.*)\\|(.*)\\|(.*)\\|\\s*$");
+    /** A table row: a key (or a key within one, such as deadZone.ratio), its type, default and meaning. */
+    private static final Pattern ROW =
+            Pattern.compile("^\\|\\s*`([A-Za-z]+(?:\\.[A-Za-z]+)?)`\\s*\\|(.*)\\|(.*)\\|(.*)\\|\\s*$");
 
     @Test
     void everyKeyOfTheDocsTablesHasItsMeaning() throws Exception {

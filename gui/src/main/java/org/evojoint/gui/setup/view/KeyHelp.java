@@ -113,7 +113,12 @@ public final class KeyHelp {
         entry("training.weightInit", new Help("\"uniform\", \"fan-in\"", "\"uniform\"", "initial weights")),
         entry("training.initRange", new Help("number ≥ 0", "0.1", "initialisation range")),
         entry("training.hidden", new Help("integer ≥ 0", "20",
-                "hidden nodes of evojoint train's default layered network")));
+                "hidden nodes of evojoint train's default layered network")),
+        entry("training.deadZone.percentile", new Help("number in [50, 100], or null for no dead zone", "null",
+                "where the dead zone starts: this percentile of the turns of the validation split's valid patterns"
+                        + " (below)")),
+        entry("training.deadZone.ratio", new Help("number in (1, 100]", "2",
+                "the dead zone's end over its start (below)")));
 
     private KeyHelp() {
     }

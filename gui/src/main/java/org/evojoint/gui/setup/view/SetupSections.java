@@ -146,6 +146,10 @@ final class SetupSections {
         f.choice("training.weightInit", "Weight init", t.weightInitProperty(), WeightInit.values());
         f.number("training.initRange", "Init range", t.initRangeProperty());
         f.integer("training.hidden", "Hidden (train)", t.hiddenProperty());
+        f.optionalNumber("training.deadZone.percentile", "Dead zone percentile", t.deadZonePercentileProperty(),
+                "none: no dead zone");
+        f.number("training.deadZone.ratio", "Dead zone ratio", t.deadZoneRatioProperty())
+                .disableProperty().bind(t.deadZonePercentileProperty().isNull());
         f.wide(reset("reset-training", "Reset to Table I defaults", m::resetTraining));
         return pane("Training", "section-training", f);
     }
