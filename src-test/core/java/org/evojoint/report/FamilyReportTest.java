@@ -142,12 +142,14 @@ class FamilyReportTest {
 
     @Test
     void aLabelledSweepGetsTheFamilyTableAndFigureAndAnAblationItsOwnToo() {
-        assertThat(familyReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family");
+        assertThat(familyReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
+                "valid-poses");
         assertThat(familyReport.figures()).extracting(Figure::id).containsExactly("fig-family");
         assertThat(ablationReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
-                "ablation");
+                "valid-poses", "ablation");
         assertThat(ablationReport.figures()).extracting(Figure::id).containsExactly("fig-family", "fig-ablation");
-        assertThat(misnamedReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family");
+        assertThat(misnamedReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
+                "valid-poses");
         assertThat(ablationReport.introduction()).contains("(labelled: `joint` for `limb`, `constraint`;"
                 + " `inheritance` for `evolution.lamarckian`)");
     }

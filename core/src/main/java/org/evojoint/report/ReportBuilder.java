@@ -68,6 +68,7 @@ public final class ReportBuilder {
         if (family != null) {
             tables.add(FamilyReport.table(family));
             figures.add(FamilyReport.figure(family));
+            tables.add(ValidPoseReport.table(family, data));
             if (family.ablation()) {
                 tables.add(AblationReport.table(family));
                 figures.add(AblationReport.figure(family));

@@ -1,0 +1,123 @@
+package org.evojoint.report;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.ToDoubleFunction;
+
+import org.evojoint.correction.BoundaryJump;
+import org.evojoint.metrics.ValidTurns;
+import org.evojoint.report.FamilyCells.Choice;
+import org.evojoint.report.FamilyCells.Group;
+import org.evojoint.report.FamilyCells.Joint;
+
+/**
+ * The table {@code valid-poses} of a sweep over a family (docs/reports.md): per choice, per joint and per group of
+ * joints, how the runs' best networks treat valid poses without and with a dead zone ({@link ValidPoses}), beside
+ * issue 9's aim: at least 99 % of valid orientations turned by less than 0.25 degree, the invalid patterns' error
+ * not worse, no jump across the boundary beyond the exact correction's.
+ */
+final class ValidPoseReport {
+
+    /** Issue 9's aim for the share of valid orientations turned by less than 0.25 degree. */
+    static final double AIM_SHARE = 0.99;
+
+    private ValidPoseReport() {
+    }
+
+    /** A figure of a run's {@link ValidPoses} and its column name. */
+    private record Column(String name, ToDoubleFunction<ValidPoses> of, boolean percent) {
+    }
+
+    private static final List<Column> COLUMNS = List.of(
+            new Column("valid < 0.25 deg, no zone (%)", ValidPoses::shareWithout, true),
+            new Column("valid < 0.25 deg, zone (%)", ValidPoses::shareWith, true),
+            new Column("invalid endpoint error, no zone", ValidPoses::invalidWithout, false),
+            new Column("invalid endpoint error, zone", ValidPoses::invalidWith, false),
+            new Column("invalid error change, zone (%)", ValidPoses::invalidChange, true),
+            new Column("zone start (deg)", p -> p.zone().startDeg(), false),
+            new Column("zone end (deg)", p -> p.zone().endDeg(), false),
+            new Column("boundary jump, zone (deg)", ValidPoses::jumpNetDeg, false),
+            new Column("boundary jump, exact (deg)", ValidPoses::jumpExactDeg, false));
+
+    static Table table(FamilyCells f, CellDatasets data) {
+        Map<String, ValidPoses> poses = new HashMap<>();
+        int calibrated = 0, runs = 0;
+        for (Choice c : f.choices()) {
+            for (Joint j : c.joints()) {
+                for (CellResult r : j.runs()) {
+                    ValidPoses p = ValidPoses.of(r, data.dataset(r));
+                    poses.put(r.id(), p);
+                    runs++;
+                    calibrated += p.zoneCalibrated() ? 1 : 0;
+                }
+            }
+        }
+        List<String> cols = new ArrayList<>(f.columns());
+        cols.addAll(List.of(f.name(), "kind", "runs", "runs with >= 99 % below 0.25 deg, zone"));
+        for (Column c : COLUMNS) {
+            cols.add(c.name() + " mean");
+            cols.add(c.name() + (c == COLUMNS.get(1) ? " min" : " max"));
+        }
+        List<List<Table.Cell>> rows = new ArrayList<>();
+        for (Choice c : f.choices()) {
+            for (Joint j : c.joints()) {
+                rows.add(row(c, j.label(), j.kind().label(), j.runs(), List.of(j), poses));
+            }
+            for (Group g : f.groups()) {
+                List<Joint> joints = c.joints(g);
+                if (!joints.isEmpty()) {
+                    List<CellResult> all = joints.stream().flatMap(j -> j.runs().stream()).toList();
+                    rows.add(row(c, "mean over " + joints.size() + (joints.size() == 1 ? " joint" : " joints"),
+                            g.label, all, joints, poses));
+                }
+            }
+        }
+        String zones = calibrated == runs ? "calibrated by the report on each run's validation split as `\"deadZone\":"
+                + " {}` would calibrate it during the run (the 99.5th percentile of the valid patterns' turns, an end"
+                + " twice the start; the runs had none)" : calibrated == 0 ? "each net's own (`io.deadZone`)"
+                : "each net's own where it has one (" + (runs - calibrated) + " runs), else calibrated by the report"
+                + " as `\"deadZone\": {}` would (" + calibrated + " runs)";
+        return new Table("valid-poses", "Valid poses: the dead zone on the family", "Test split, best network of each"
+                + " complete run, without a dead zone and with one (docs/valid-poses.md); the zone is " + zones + "."
+                + " A joint's row: the mean over its runs and the min (share) or max (the others) over them; a group's"
+                + " row: the mean over its joints of their means, and the min or max over all its runs. Issue 9's aim:"
+                + " at least " + Math.round(100 * AIM_SHARE) + " % of valid orientations turned by less than "
+                + ValidTurns.SMALL_DEG + " degree, the invalid patterns' endpoint error not worse (a change of 0 % or"
+                + " below), and no jump of the corrected orientation across the boundary beyond the exact"
+                + " correction's (each run's largest change between orientations " + BoundaryJump.DEFAULT_DELTA_DEG
+                + " degree either side of the boundary, " + BoundaryJump.DEFAULT_DRAWS + " directions, the same"
+                + " for every run). A share is empty where a test split has no valid pattern, and a zone is none"
+                + " (0 to 0) where a validation split has none to calibrate it on.", cols, rows);
+    }
+
+    private static List<Table.Cell> row(Choice c, String joint, String kind, List<CellResult> runs,
+                                        List<Joint> joints, Map<String, ValidPoses> poses) {
+        List<Table.Cell> r = new ArrayList<>();
+        c.shown().forEach(v -> r.add(Table.text(v)));
+        r.add(Table.text(joint));
+        r.add(Table.text(kind));
+        r.add(Table.number(runs.size()));
+        r.add(Table.number(runs.stream().filter(x -> poses.get(x.id()).shareWith() >= AIM_SHARE).count()));
+        for (Column col : COLUMNS) {
+            double scale = col.percent() ? 100 : 1;
+            // the mean over the joints of each joint's mean over its runs (one joint: its mean over its runs)
+            double mean = mean(joints.stream().mapToDouble(j -> mean(j.runs().stream()
+                    .mapToDouble(x -> col.of().applyAsDouble(poses.get(x.id()))).toArray())).toArray());
+            double[] all = runs.stream().mapToDouble(x -> col.of().applyAsDouble(poses.get(x.id())))
+                    .filter(v -> !Double.isNaN(v)).toArray();
+            double extreme = all.length == 0 ? Double.NaN : col == COLUMNS.get(1) ? Stats.of(all).min()
+                    : Stats.of(all).max();
+            r.add(Table.number(scale * mean, 4));
+            r.add(Table.number(scale * extreme, 4));
+        }
+        return r;
+    }
+
+    /** The mean of the values that are numbers; NaN when none is. */
+    private static double mean(double[] values) {
+        double[] v = java.util.Arrays.stream(values).filter(x -> !Double.isNaN(x)).toArray();
+        return v.length == 0 ? Double.NaN : Stats.of(v).mean();
+    }
+}

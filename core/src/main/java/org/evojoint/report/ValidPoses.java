@@ -1,0 +1,89 @@
+package org.evojoint.report;
+
+import org.evojoint.config.DeadZoneSpec;
+import org.evojoint.correction.BoundaryJump;
+import org.evojoint.correction.NetworkCorrector;
+import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.PatternSet;
+import org.evojoint.experiment.DeadZoneCalibration;
+import org.evojoint.experiment.EvolutionRun;
+import org.evojoint.metrics.DeadZone;
+import org.evojoint.metrics.Metrics;
+import org.evojoint.metrics.ValidTurns;
+import org.evojoint.netfile.NetFile;
+
+/**
+ * How one run's best network treats valid poses, without and with a dead zone (issue 9's fourth deliverable,
+ * docs/valid-poses.md): on the test split, the share of valid orientations turned by less than
+ * {@link ValidTurns#SMALL_DEG} and the mean endpoint error of the invalid patterns, for the network without any
+ * zone and with one; and the largest change of the corrected orientation across the boundary with the zone, beside
+ * the exact correction's. The zone is the net's own when its file has one, else one calibrated here as
+ * {@code "deadZone": {}} would calibrate it during the run ({@link DeadZoneSpec#DEFAULT} on the validation split),
+ * so that a sweep run without zones shows what they would do. Immutable.
+ *
+ * @param zoneCalibrated  whether the zone was calibrated here (the net had none)
+ * @param zone            the zone ({@link DeadZone#NONE} when the validation split has no valid pattern to
+ *                        calibrate one on)
+ * @param shareWithout    the test split's share of valid orientations turned by less than 0.25 degree, no zone
+ *                        ({@code NaN} when the split has no valid pattern)
+ * @param shareWith       the same with the zone
+ * @param invalidWithout  the test split's mean endpoint error of the invalid patterns, no zone ({@code NaN} when
+ *                        it has none)
+ * @param invalidWith     the same with the zone
+ * @param jumpNetDeg      the largest change of the corrected orientation across the boundary, degrees, network
+ *                        with the zone ({@link BoundaryJump}, its default draws, distance and seed 1)
+ * @param jumpExactDeg    the same for the exact correction
+ */
+public record ValidPoses(boolean zoneCalibrated, DeadZone zone, double shareWithout, double shareWith,
+                         double invalidWithout, double invalidWith, double jumpNetDeg, double jumpExactDeg) {
+
+    /** The seed of the boundary-jump directions: fixed, so that every run is measured on the same pairs. */
+    static final long JUMP_SEED = 1;
+
+    /** The figures of {@code cell}'s best network on {@code data}, the cell's dataset. */
+    public static ValidPoses of(CellResult cell, Dataset data) {
+        NetFile net = NetFile.read(cell.dir().resolve(EvolutionRun.BEST_NET));
+        return of(net, data);
+    }
+
+    /** The figures of {@code net} on the test split of {@code data}, calibrating a zone on its validation split. */
+    public static ValidPoses of(NetFile net, Dataset data) {
+        NetFile raw = net.withDeadZone(DeadZone.NONE);
+        boolean calibrate = !net.deadZone().active();
+        DeadZone zone = net.deadZone();
+        if (calibrate) {
+            PatternSet v = data.validation();
+            zone = v.invalidCount() == v.size() ? DeadZone.NONE : DeadZoneCalibration.of(raw, v,
+                    DeadZoneSpec.DEFAULT.percentile(), DeadZoneSpec.DEFAULT.ratio());
+        }
+        PatternSet test = data.test();
+        double[][] fed = raw.inputMode().trainingSet(test, raw.target(), raw.targetHemisphere(), raw.limbAxis())
+                .inputs();
+        double[][] out = raw.network().forward(fed, test.size());
+        BoundaryJump jump = BoundaryJump.measure(new NetworkCorrector(raw.withDeadZone(zone)),
+                BoundaryJump.DEFAULT_DRAWS, BoundaryJump.DEFAULT_DELTA_DEG, JUMP_SEED);
+        return new ValidPoses(calibrate, zone, share(raw, test, out, DeadZone.NONE), share(raw, test, out, zone),
+                invalid(raw, test, out, DeadZone.NONE), invalid(raw, test, out, zone), jump.maxNetDeg(),
+                jump.maxExactDeg());
+    }
+
+    private static double share(NetFile n, PatternSet set, double[][] out, DeadZone zone) {
+        if (set.invalidCount() == set.size()) {
+            return Double.NaN;
+        }
+        return ValidTurns.of(set, Metrics.turns(set, out, n.target(), n.inputMode(), n.limbAxis(), zone)).shareBelow();
+    }
+
+    private static double invalid(NetFile n, PatternSet set, double[][] out, DeadZone zone) {
+        if (set.invalidCount() == 0) {
+            return Double.NaN;
+        }
+        return Metrics.evaluateClass(set, out, false, n.target(), n.targetHemisphere(), n.inputMode(), n.limbAxis(),
+                Metrics.DEFAULT_THRESHOLD_DEG, zone).meanPythagorean();
+    }
+
+    /** The invalid patterns' error with the zone relative to without it, minus one: 0.05 is 5 % worse. */
+    public double invalidChange() {
+        return invalidWith / invalidWithout - 1;
+    }
+}
