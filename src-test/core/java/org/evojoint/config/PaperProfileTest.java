@@ -38,5 +38,9 @@ class PaperProfileTest {
         assertThat(e.connectivity()).isEqualTo(Connectivity.GMLP);
         assertThat(e.hiddenLayers()).isZero();
         assertThat(p.description()).contains("The paper's:", "evojoint's:");
+        // the file is the paper profile's defaults with the sample's joint
+        assertThat(p.dataset().inputMode()).isEqualTo(Profile.PAPER.dataset().inputMode());
+        assertThat(p.training()).isEqualTo(Profile.PAPER.training());
+        assertThat(p.evolution()).isEqualTo(Profile.PAPER.evolution());
     }
 }

@@ -60,15 +60,16 @@ public final class ConfigReader {
     }
 
     private static RunConfig runConfig(JsonObjectReader top) {
+        Profile profile = top.choice("profile", Profile.EVOJOINT, Profile.class);
         String name = top.string("name", "");
         String description = top.string("description", "");
         JsonObjectReader limb = top.object("limb");
         Vec3 axis = direction(limb, "axis", Vec3.Y);
         limb.finish();
         ConstraintConfig constraint = constraint(top.requiredObject("constraint"), axis);
-        DatasetSpec dataset = dataset(top.object("dataset"));
-        TrainingConfig training = training(top.object("training"));
-        EvolutionConfig evolution = evolution(top.object("evolution"), training);
+        DatasetSpec dataset = dataset(top.object("dataset"), profile.dataset());
+        TrainingConfig training = training(top.object("training"), profile.training());
+        EvolutionConfig evolution = evolution(top.object("evolution"), training, profile.evolution());
         top.finish();
         return new RunConfig(name, description, axis, constraint, dataset, evolution, training);
     }
@@ -94,8 +95,7 @@ public final class ConfigReader {
         return c;
     }
 
-    private static TrainingConfig training(JsonObjectReader s) {
-        TrainingConfig d = TrainingConfig.DEFAULT;
+    private static TrainingConfig training(JsonObjectReader s, TrainingConfig d) {
         RpropSettings r = d.rprop();
         RpropVariant variant = s.choice("algorithm", r.variant(), RpropVariant.class);
         double etaPlus = s.number("etaPlus", r.etaPlus());
@@ -121,9 +121,8 @@ public final class ConfigReader {
         return new TrainingConfig(rprop, maxEpochs, stopError, measure, init, range, hidden, zone);
     }
 
-    private static EvolutionConfig evolution(JsonObjectReader s, TrainingConfig training) {
-        EvolutionConfig.Builder b = EvolutionConfig.DEFAULT.toBuilder();
-        EvolutionConfig d = EvolutionConfig.DEFAULT;
+    private static EvolutionConfig evolution(JsonObjectReader s, TrainingConfig training, EvolutionConfig d) {
+        EvolutionConfig.Builder b = d.toBuilder();
         b.generations(s.int32("generations", d.generations()))
                 .population(s.int32("population", d.population()))
                 .maxHidden(s.int32("maxHidden", d.maxHidden()))
@@ -155,8 +154,7 @@ public final class ConfigReader {
         return b.build();
     }
 
-    private static DatasetSpec dataset(JsonObjectReader s) {
-        DatasetSpec d = DatasetSpec.DEFAULT;
+    private static DatasetSpec dataset(JsonObjectReader s, DatasetSpec d) {
         SamplerSpec.Kind kind = s.choice("sampler", d.sampler().kind(), SamplerSpec.Kind.class);
         double[] twist = twistRange(s);
         OptionalDouble swingSpan = s.optionalNumber("swingSpan");
