@@ -243,10 +243,11 @@ class ConfigRoundTripProperties {
                 .use(Arbitraries.longs()).in((a, v) -> { a[7] = v; return a; })
                 .use(Arbitraries.of(TargetHemisphere.class)).in((a, v) -> { a[8] = v; return a; })
                 .use(focuses).in((a, v) -> { a[9] = v; return a; })
-                // a boundary focus only without an invalid share: the two together are refused
+                // a boundary focus only without an invalid share, an endpoint target only on the input hemisphere:
+                // the other combinations are refused
                 .build(a -> new DatasetSpec((SamplerSpec) a[0], (int) a[1], (int) a[2], (int) a[3],
                         (HemisphereMode) a[4], (TargetKind) a[5], (OptionalDouble) a[6], (long) a[7],
-                        InputMode.SWING, (TargetHemisphere) a[8],
+                        InputMode.SWING, a[5] == TargetKind.ENDPOINT ? TargetHemisphere.INPUT : (TargetHemisphere) a[8],
                         ((OptionalDouble) a[6]).isPresent() ? Optional.empty()
                                 : Optional.ofNullable((BoundaryFocus) a[9])));
     }

@@ -77,6 +77,11 @@ class InputModeTest {
                 assertThat(s).isEqualTo(swing(set.input(i), a));
                 var exact = joint.correct(s);
                 Quaternion expected = target == TargetKind.CORRECTION ? exact.correction() : exact.corrected();
+                if (target == TargetKind.ENDPOINT) { // the swing's nearest valid direction: the stored one
+                    Vec3 b = exact.corrected().rotate(a);
+                    expected = new Quaternion(0, b.x(), b.y(), b.z());
+                    assertThat(fed.target(i)).isEqualTo(set.target(i));
+                }
                 assertThat(fed.target(i).equals(expected, 1e-12)).as("pattern %d, %s", i, target).isTrue();
                 assertThat(fed.valid(i)).isEqualTo(set.valid(i));
             }

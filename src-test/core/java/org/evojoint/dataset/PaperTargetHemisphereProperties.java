@@ -20,6 +20,10 @@ import net.jqwik.api.constraints.LongRange;
  */
 class PaperTargetHemisphereProperties {
 
+    /** The target kinds that are quaternions, and so have a hemisphere ({@code endpoint} is a direction). */
+    private static final java.util.List<TargetKind> QUATERNION_TARGETS = java.util.List.of(TargetKind.CORRECTION,
+            TargetKind.CORRECTED);
+
     private static PatternSet paper(double radiusDeg, TargetKind kind, TargetHemisphere sheet, long seed) {
         return DatasetGenerator.generate(Fixtures.cone(Vec3.Y, radiusDeg), DatasetSpec.builder()
                 .sampler(new SamplerSpec.Paper(2)).splits(400, 0, 0).target(kind).targetHemisphere(sheet).seed(seed)
@@ -50,7 +54,7 @@ class PaperTargetHemisphereProperties {
     @Property(tries = 20)
     void canonicalTargetsHaveNonNegativeW(@ForAll @DoubleRange(min = 95, max = 170) double radiusDeg,
                                           @ForAll @LongRange(min = 1) long seed) {
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             PatternSet set = paper(radiusDeg, kind, TargetHemisphere.CANONICAL, seed);
             int otherSide = 0;
             for (int i = 0; i < set.size(); i++) {
@@ -78,7 +82,7 @@ class PaperTargetHemisphereProperties {
     void theCanonicalTargetIsTodaysRotation(@ForAll @DoubleRange(min = 95, max = 170) double radiusDeg,
                                             @ForAll @LongRange(min = 1) long seed) {
         double r = Math.toRadians(radiusDeg);
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             PatternSet input = paper(radiusDeg, kind, TargetHemisphere.INPUT, seed);
             PatternSet canonical = paper(radiusDeg, kind, TargetHemisphere.CANONICAL, seed);
             assertThat(canonical.inputs()).isDeepEqualTo(input.inputs());
@@ -121,7 +125,7 @@ class PaperTargetHemisphereProperties {
         assertThat(q1.w()).isPositive();
         assertThat(q2.w()).isNegative();
         assertThat(Quaternion.geodesicAngle(q1, q2)).isLessThan(3 * d);
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             Quaternion in1 = target(joint, q1, kind, TargetHemisphere.INPUT);
             Quaternion in2 = target(joint, q2, kind, TargetHemisphere.INPUT);
             Quaternion can1 = target(joint, q1, kind, TargetHemisphere.CANONICAL);
@@ -153,7 +157,7 @@ class PaperTargetHemisphereProperties {
         Quaternion q1 = Quaternion.fromAxisAngle(n, Math.PI - e), q2 = Quaternion.fromAxisAngle(n, Math.PI + e);
         assertThat(q1.minus(q2).norm()).isLessThan(2 * e);
         assertThat(q2.w()).isNegative();
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             double input = target(joint, q1, kind, TargetHemisphere.INPUT)
                     .minus(target(joint, q2, kind, TargetHemisphere.INPUT)).norm();
             double canonical = target(joint, q1, kind, TargetHemisphere.CANONICAL)
@@ -168,7 +172,7 @@ class PaperTargetHemisphereProperties {
         double[] in = q.toArray(), k = new double[4], out = new double[4];
         joint.newCorrector().correction(in, 0, k, 0);
         DatasetSpec spec = DatasetSpec.builder().target(kind).targetHemisphere(sheet).build();
-        DatasetGenerator.target(spec, in, k, new double[4], out);
+        DatasetGenerator.target(spec, joint.limb().restDirection(), in, k, new double[4], out);
         return Quaternion.of(out, 0);
     }
 }

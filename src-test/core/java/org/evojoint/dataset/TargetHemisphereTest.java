@@ -26,6 +26,10 @@ import org.junit.jupiter.params.provider.EnumSource;
  */
 class TargetHemisphereTest {
 
+    /** The target kinds that are quaternions, and so have a hemisphere ({@code endpoint} is a direction). */
+    private static final java.util.List<TargetKind> QUATERNION_TARGETS = java.util.List.of(TargetKind.CORRECTION,
+            TargetKind.CORRECTED);
+
     /** A concave-free square polygon about Y: its corrections of pure swings have twist, unlike the cone's. */
     private static final Joint SQUARE = new Joint(Limb.along(Vec3.Y), PolygonConstraint.of(Vec3.Y, List.of(
             new Vec3(0.5, 1, 0.5), new Vec3(-0.5, 1, 0.5), new Vec3(-0.5, 1, -0.5), new Vec3(0.5, 1, -0.5))));
@@ -61,7 +65,7 @@ class TargetHemisphereTest {
     @EnumSource(HemisphereMode.class)
     void theCanonicalTargetIsTheInputOneTimesTheCanonicalSign(HemisphereMode mode) {
         for (SamplerSpec sampler : SAMPLERS) {
-            for (TargetKind kind : TargetKind.values()) {
+            for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
                 PatternSet in = DatasetGenerator.generate(SQUARE, spec(sampler, mode, kind, TargetHemisphere.INPUT))
                         .train();
                 PatternSet can = DatasetGenerator.generate(SQUARE,
@@ -92,7 +96,7 @@ class TargetHemisphereTest {
     @Test
     void swingModeTargetsAreTheCanonicalSheetsOfTheSwings() {
         Vec3 a = Vec3.Y;
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             PatternSet set = DatasetGenerator.generate(SQUARE, spec(new SamplerSpec.Uniform(),
                     HemisphereMode.AS_SAMPLED, kind, TargetHemisphere.CANONICAL)).train();
             PatternSet fed = InputMode.SWING.trainingSet(set, kind, TargetHemisphere.CANONICAL, a);
@@ -119,7 +123,7 @@ class TargetHemisphereTest {
     @Test
     void inSwingModeThePaperSamplersSheetsTrainAlike() {
         Joint cone = Fixtures.cone(Vec3.Y, 150);
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             PatternSet in = DatasetGenerator.generate(cone, spec(new SamplerSpec.Paper(2), HemisphereMode.AS_SAMPLED,
                     kind, TargetHemisphere.INPUT)).train();
             PatternSet can = DatasetGenerator.generate(cone, spec(new SamplerSpec.Paper(2), HemisphereMode.AS_SAMPLED,
@@ -138,7 +142,7 @@ class TargetHemisphereTest {
     /** Targets that stand for orientations with {@code w > 0} on inputs with {@code w > 0} are one on both sheets. */
     @Test
     void whereBothSheetsAgreeTheDatasetsAreEqual() {
-        for (TargetKind kind : TargetKind.values()) {
+        for (TargetKind kind : QUATERNION_TARGETS) { // the kinds a hemisphere applies to
             Dataset in = DatasetGenerator.generate(Fixtures.CONE_20,
                     spec(new SamplerSpec.Swing(), HemisphereMode.AS_SAMPLED, kind, TargetHemisphere.INPUT));
             Dataset can = DatasetGenerator.generate(Fixtures.CONE_20,

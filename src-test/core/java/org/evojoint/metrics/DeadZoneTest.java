@@ -96,17 +96,43 @@ class DeadZoneTest {
             Quaternion s = Sampling.rotation(rnd);
             Quaternion k = Quaternion.fromAxisAngle(Sampling.unitVector(rnd), Math.toRadians(rnd.nextDouble(0, 9)));
             double[] o = k.multiply(s).toArray(), zk = k.toArray();
-            ZONE.applyToOutput(o, s.w(), s.x(), s.y(), s.z(), TargetKind.CORRECTED);
+            ZONE.applyToOutput(o, s.w(), s.x(), s.y(), s.z(), Vec3.Y, TargetKind.CORRECTED);
             ZONE.applyToCorrection(zk);
             assertThat(Quaternion.of(o, 0).equals(Quaternion.of(zk, 0).multiply(s), 1e-12)).isTrue();
             double[] c = k.toArray(), d = k.toArray();
-            ZONE.applyToOutput(c, s.w(), s.x(), s.y(), s.z(), TargetKind.CORRECTION);
+            ZONE.applyToOutput(c, s.w(), s.x(), s.y(), s.z(), Vec3.Y, TargetKind.CORRECTION);
             ZONE.applyToCorrection(d);
             assertThat(c).containsExactly(d);
         }
         double[] o = {0.5, 0.5, 0.5, 0.5};
-        DeadZone.NONE.applyToOutput(o, 1, 0, 0, 0, TargetKind.CORRECTED);
+        DeadZone.NONE.applyToOutput(o, 1, 0, 0, 0, Vec3.Y, TargetKind.CORRECTED);
         assertThat(o).containsExactly(0.5, 0.5, 0.5, 0.5);
+    }
+
+    @Test
+    void anEndpointOutputIsZonedThroughItsCorrection() {
+        SplittableRandom rnd = new SplittableRandom(7);
+        Vec3 a = new Vec3(1, 2, -0.5).normalize();
+        for (int i = 0; i < 500; i++) {
+            Quaternion s = Sampling.rotation(rnd);
+            Vec3 u = s.rotate(a);
+            // a direction turned from u about an axis perpendicular to it, by up to 9 degrees
+            Vec3 axis = u.cross(Sampling.unitVector(rnd)).normalize();
+            Quaternion k = Quaternion.fromAxisAngle(axis, Math.toRadians(rnd.nextDouble(0, 9)));
+            Vec3 b = k.rotate(u);
+            double[] o = {0, b.x(), b.y(), b.z()}, zk = k.toArray();
+            ZONE.applyToOutput(o, s.w(), s.x(), s.y(), s.z(), a, TargetKind.ENDPOINT);
+            ZONE.applyToCorrection(zk);
+            Vec3 expected = Quaternion.of(zk, 0).rotate(u);
+            assertThat(o[0]).isZero();
+            assertThat(new Vec3(o[1], o[2], o[3]).distanceTo(expected)).isLessThan(1e-12);
+        }
+        // a turn beyond the zone's end leaves the output as it is, bit for bit
+        Quaternion s = Quaternion.fromAxisAngle(Vec3.X, 0.3);
+        Vec3 b = Quaternion.fromAxisAngle(Vec3.Z, Math.toRadians(40)).rotate(s.rotate(a));
+        double[] o = {0, b.x(), b.y(), b.z()};
+        ZONE.applyToOutput(o, s.w(), s.x(), s.y(), s.z(), a, TargetKind.ENDPOINT);
+        assertThat(o).containsExactly(0, b.x(), b.y(), b.z());
     }
 
     @Test

@@ -49,6 +49,10 @@ class MetricsTest {
             Quaternion q = INPUTS.get(i);
             Correction c = JOINT.correct(q);
             Quaternion t = kind == TargetKind.CORRECTION ? c.correction() : c.correction().multiply(q);
+            if (kind == TargetKind.ENDPOINT) { // the nearest valid direction, as a pure quaternion
+                Vec3 b = t.rotate(AXIS);
+                t = new Quaternion(0, b.x(), b.y(), b.z());
+            }
             for (int k = 0; k < 4; k++) {
                 in[k][i] = q.toArray()[k];
                 out[k][i] = t.toArray()[k];
@@ -131,8 +135,12 @@ class MetricsTest {
             PatternSet set = patterns(kind);
             double[][] out = outputs(set, (i, s) -> {
                 Quaternion ideal = kind == TargetKind.CORRECTION ? s.target(i).multiply(s.input(i)) : s.target(i);
-                Vec3 b = ideal.rotate(AXIS);
+                Vec3 b = kind == TargetKind.ENDPOINT ? direction(s.target(i)) : ideal.rotate(AXIS);
                 Vec3 perp = rot(b, 37 * i).rotate(b.anyPerpendicular()); // some axis perpendicular to b
+                if (kind == TargetKind.ENDPOINT) { // the direction turned by theta
+                    Vec3 d = rot(perp, thetaDeg).rotate(b);
+                    return new Quaternion(0, d.x(), d.y(), d.z());
+                }
                 // correction: the network's r k applied to q gives r (k q); corrected: r q' directly
                 return rot(perp, thetaDeg).multiply(s.target(i));
             });
@@ -142,9 +150,21 @@ class MetricsTest {
             double chord = 2 * Math.sin(Math.toRadians(thetaDeg) / 2);
             assertThat(r.meanPythagorean()).as("%s", kind).isCloseTo(chord, within(1e-12));
             assertThat(r.maxPythagorean()).as("%s", kind).isCloseTo(chord, within(1e-12));
+            if (kind == TargetKind.ENDPOINT) {
+                // both corrections are minimal swings from the same u, so the orientations differ by more than
+                // theta (a twist too) unless the two directions lie on one great circle through u
+                assertThat(r.meanAngularDeg()).as("%s", kind).isGreaterThanOrEqualTo(thetaDeg - 1e-9);
+                assertThat(r.meanPythagoreanRaw()).as("%s", kind).isCloseTo(chord, within(1e-12));
+                assertThat(r.meanDistance4d()).as("%s", kind).isCloseTo(chord, within(1e-12));
+                continue;
+            }
             assertThat(r.meanAngularDeg()).as("%s", kind).isCloseTo(thetaDeg, within(1e-9));
             assertThat(r.maxAngularDeg()).as("%s", kind).isCloseTo(thetaDeg, within(1e-9));
         }
+    }
+
+    private static Vec3 direction(Quaternion pure) {
+        return new Vec3(pure.x(), pure.y(), pure.z());
     }
 
     @Test
@@ -218,6 +238,45 @@ class MetricsTest {
     }
 
     @Test
+    void aZeroOrNaNEndpointDirectionIsTheIdentityCorrection() {
+        PatternSet set = patterns(TargetKind.ENDPOINT);
+        double meanChord = 0;
+        for (int i = 0; i < set.size(); i++) { // the uncorrected endpoint's distance from the nearest valid one
+            meanChord += set.input(i).rotate(AXIS).distanceTo(direction(set.target(i))) / set.size();
+        }
+        // a w output alone is no direction
+        for (Quaternion o : new Quaternion[] {new Quaternion(0, 0, 0, 0), new Quaternion(0.7, 0, 0, 0),
+                new Quaternion(0, Double.NaN, 0, 0), new Quaternion(0, 0, Double.POSITIVE_INFINITY, 0)}) {
+            ErrorReport r = evaluate(set, outputs(set, (i, s) -> o), TargetKind.ENDPOINT);
+
+            assertThat(r.meanPythagorean()).as("%s", o).isCloseTo(meanChord, within(1e-12));
+            assertThat(r.meanAngularDeg()).as("%s", o).isPositive();
+            assertThat(r.confusion()).as("%s", o).isEqualTo(new Confusion(0, 0, 3, 3));
+        }
+        double[] k = new double[4], zero = {0.7, 0, 0, 0};
+        Quaternion q = INPUTS.get(3);
+        Metrics.unitOutput(zero, q.w(), q.x(), q.y(), q.z(), AXIS, TargetKind.ENDPOINT);
+        Metrics.networkCorrected(zero, q.w(), q.x(), q.y(), q.z(), AXIS, TargetKind.ENDPOINT, k);
+        assertThat(k).containsExactly(q.toArray()); // the identity correction, exactly
+    }
+
+    @Test
+    void anEndpointOutputsLengthAndWShowOnlyInTheRawMeasures() {
+        PatternSet set = patterns(TargetKind.ENDPOINT);
+        ErrorReport exact = evaluate(set, set.targets(), TargetKind.ENDPOINT);
+        // (0.3, 2 b): the direction is b, the raw endpoint 2 b is 1 off, the raw output sqrt(0.09 + 1) off (0, b)
+        ErrorReport scaled = evaluate(set, outputs(set, (i, s) -> s.target(i).times(2).plus(
+                new Quaternion(0.3, 0, 0, 0))), TargetKind.ENDPOINT);
+
+        assertThat(scaled.meanPythagorean()).isCloseTo(exact.meanPythagorean(), within(EPS));
+        assertThat(scaled.meanDistance4d()).isCloseTo(0, within(EPS));
+        assertThat(scaled.meanPythagoreanRaw()).isCloseTo(1, within(EPS));
+        assertThat(scaled.meanDistance4dRaw()).isCloseTo(Math.sqrt(1.09), within(EPS));
+        assertThat(scaled.sse()).isCloseTo(6 * 1.09, within(EPS));
+        assertThat(scaled.confusion()).isEqualTo(exact.confusion());
+    }
+
+    @Test
     void zeroOutputForCorrectedTargetIsTheIdentityOrientation() {
         PatternSet set = patterns(TargetKind.CORRECTED);
 
@@ -234,8 +293,16 @@ class MetricsTest {
     private static double[][] classifierOutputs(PatternSet set, TargetKind kind) {
         List<Quaternion> turns = List.of(Quaternion.IDENTITY, rot(Vec3.X, 2), rot(Vec3.Z, -0.5),
                 JOINT.correct(set.input(3)).correction(), Quaternion.IDENTITY, rot(new Vec3(1, 1, 0), 1.5).negate());
-        // with target "corrected" the network outputs the orientation itself: the turn applied to the input
-        return outputs(set, (i, s) -> kind == TargetKind.CORRECTION ? turns.get(i) : turns.get(i).multiply(s.input(i)));
+        // with target "corrected" the network outputs the orientation itself: the turn applied to the input; with
+        // "endpoint" the limb direction turned by as much (about an axis perpendicular to it)
+        return outputs(set, (i, s) -> {
+            if (kind == TargetKind.ENDPOINT) {
+                Vec3 u = s.input(i).rotate(AXIS);
+                Vec3 d = Quaternion.fromAxisAngle(u.anyPerpendicular(), turns.get(i).rotationAngle()).rotate(u);
+                return new Quaternion(0, d.x(), d.y(), d.z());
+            }
+            return kind == TargetKind.CORRECTION ? turns.get(i) : turns.get(i).multiply(s.input(i));
+        });
     }
 
     @ParameterizedTest

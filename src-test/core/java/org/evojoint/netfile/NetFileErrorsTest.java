@@ -70,8 +70,14 @@ class NetFileErrorsTest {
                 bad("wrong format", "not an evojoint net file (\"format\" is \"evojoint-config\"",
                         d -> d.put("format", "evojoint-config")),
                 bad("no format", "\"format\" is missing", d -> d.remove("format")),
-                bad("version 5", "net format version 5 is not supported (this evojoint reads versions 1 to 4)",
-                        d -> d.put("version", 5)),
+                bad("version 6", "net format version 6 is not supported (this evojoint reads versions 1 to 5)",
+                        d -> d.put("version", 6)),
+                bad("an endpoint target in a version-4 file", "io.target: \"endpoint\" needs net format version 5,"
+                        + " the file is version 4", d -> ((ObjectNode) d.put("version", 4).get("io"))
+                                .put("target", "endpoint")),
+                bad("an endpoint target on the canonical hemisphere", "io.targetHemisphere: \"canonical\" cannot be"
+                        + " combined with io.target \"endpoint\"", d -> ((ObjectNode) d.put("version", 5).get("io"))
+                                .put("target", "endpoint").put("targetHemisphere", "canonical")),
                 bad("a dead zone in a version-3 file", "io.deadZone: unknown key",
                         d -> deadZone(d.put("version", 3), 1, 2)),
                 bad("a dead zone ending at its start", "io.deadZone: must have 0 <= startDeg < endDeg <= 180, got"
@@ -141,7 +147,7 @@ class NetFileErrorsTest {
                         d -> link(d, 2).set("weigth", link(d, 2).remove("weight"))),
                 bad("unknown top-level key", "comment: unknown key", d -> d.put("comment", "hello")),
                 bad("missing io", "io: is required", d -> d.remove("io")),
-                bad("bad target", "io.target: must be one of correction, corrected, got \"corection\"",
+                bad("bad target", "io.target: must be one of correction, corrected, endpoint, got \"corection\"",
                         d -> ((ObjectNode) d.get("io")).put("target", "corection")),
                 bad("inputs in another order",
                         "io.inputs: must be [\"w\", \"x\", \"y\", \"z\"], got [\"x\",\"y\",\"z\",\"w\"]",

@@ -18,7 +18,9 @@ import org.evojoint.quaternion.Quaternion;
  * @param output           the raw network output
  * @param netCorrection    the network's correction {@code k}: its unit output {@code o} (target
  *                         {@code correction}), or {@code o} times the inverse of the network's input (target
- *                         {@code corrected}), after the net's dead zone when it has one
+ *                         {@code corrected}), or {@code between(u, b^)} for the endpoint {@code u} and the
+ *                         output's unit direction {@code b^} (target {@code endpoint}), after the net's dead zone
+ *                         when it has one
  * @param netCorrected     the network-corrected orientation {@code k q} (for target {@code corrected} fed
  *                         {@code q} itself, {@code o}), negated when the net's targets are on the canonical
  *                         hemisphere and its {@code w} is negative

@@ -171,9 +171,9 @@ public final class NetworkCorrector {
     public Quaternion correct(Quaternion q) {
         mode.netInput(q.w(), q.x(), q.y(), q.z(), axis, s, 0);
         query.evaluate(s, 0, o, 0);
-        Metrics.unitOrIdentity(o);
-        zone.applyToOutput(o, s[0], s[1], s[2], s[3], target);
-        Metrics.networkCorrected(o, q.w(), q.x(), q.y(), q.z(), s[0], s[1], s[2], s[3], target, corrected);
+        Metrics.unitOutput(o, s[0], s[1], s[2], s[3], axis, target);
+        zone.applyToOutput(o, s[0], s[1], s[2], s[3], axis, target);
+        Metrics.networkCorrected(o, q.w(), q.x(), q.y(), q.z(), s[0], s[1], s[2], s[3], axis, target, corrected);
         onSheet(corrected);
         return Quaternion.of(corrected, 0);
     }
@@ -202,10 +202,10 @@ public final class NetworkCorrector {
         for (int c = 0; c < 4; c++) {
             o[c] = raw[c][i];
         }
-        Metrics.unitOrIdentity(o);
-        zone.applyToOutput(o, fed[0][i], fed[1][i], fed[2][i], fed[3][i], target);
+        Metrics.unitOutput(o, fed[0][i], fed[1][i], fed[2][i], fed[3][i], axis, target);
+        zone.applyToOutput(o, fed[0][i], fed[1][i], fed[2][i], fed[3][i], axis, target);
         Metrics.networkCorrected(o, q[0][i], q[1][i], q[2][i], q[3][i], fed[0][i], fed[1][i], fed[2][i], fed[3][i],
-                target, corrected);
+                axis, target, corrected);
         onSheet(corrected);
     }
 
@@ -221,23 +221,24 @@ public final class NetworkCorrector {
     /** The comparison for the input {@code q}, fed as {@code in}, with raw output {@code r}: one code for both paths. */
     private CorrectionComparison comparison(Quaternion q, Quaternion in, double[] r) {
         double[] u = r.clone();
-        Metrics.unitOrIdentity(u);
-        zone.applyToOutput(u, in.w(), in.x(), in.y(), in.z(), target);
+        Metrics.unitOutput(u, in.w(), in.x(), in.y(), in.z(), axis, target);
+        zone.applyToOutput(u, in.w(), in.x(), in.y(), in.z(), axis, target);
         double[] c = new double[4];
-        Metrics.networkCorrected(u, q.w(), q.x(), q.y(), q.z(), in.w(), in.x(), in.y(), in.z(), target, c);
+        Metrics.networkCorrected(u, q.w(), q.x(), q.y(), q.z(), in.w(), in.x(), in.y(), in.z(), axis, target, c);
         onSheet(c);
         Quaternion netCorrected = Quaternion.of(c, 0);
-        Quaternion netCorrection;
+        double[] k = new double[4];
         if (target == TargetKind.CORRECTION) {
-            netCorrection = Quaternion.of(u, 0);
+            System.arraycopy(u, 0, k, 0, 4);
+        } else if (target == TargetKind.ENDPOINT) {
+            Metrics.endpointCorrection(u, in.w(), in.x(), in.y(), in.z(), axis, k);
         } else {
-            double[] k = new double[4];
             QuaternionArrays.multiply(u[0], u[1], u[2], u[3], in.w(), -in.x(), -in.y(), -in.z(), k, 0);
-            netCorrection = Quaternion.of(k, 0);
         }
+        Quaternion netCorrection = Quaternion.of(k, 0);
 
         Correction e = joint.correct(q);
-        double turn = Metrics.turn(u, in.w(), in.x(), in.y(), in.z(), target);
+        double turn = Metrics.turn(u, in.w(), in.x(), in.y(), in.z(), axis, target);
         return new CorrectionComparison(q, target, mode, in, Quaternion.of(r, 0), netCorrection, netCorrected, e,
                 Math.toDegrees(Quaternion.geodesicAngle(netCorrected, e.corrected())),
                 netCorrected.rotate(axis).distanceTo(e.corrected().rotate(axis)), Math.toDegrees(turn),

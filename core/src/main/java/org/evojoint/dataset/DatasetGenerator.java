@@ -6,6 +6,7 @@ import java.util.Map;
 import org.evojoint.constraint.Joint;
 import org.evojoint.io.InputException;
 import org.evojoint.quaternion.QuaternionArrays;
+import org.evojoint.quaternion.Vec3;
 import org.evojoint.random.Rng;
 
 /**
@@ -59,6 +60,7 @@ public final class DatasetGenerator {
         Rng rng = Rng.stream(spec.seed(), split.ordinal());
         Quota quota = Quota.of(spec, split, size);
         Joint.Corrector corrector = joint.newCorrector();
+        Vec3 axis = joint.limb().restDirection();
         PatternSet.Builder out = new PatternSet.Builder(size);
         double[] q = new double[4], k = new double[4], target = new double[4], corrected = new double[4];
         int excluded = 0;
@@ -92,7 +94,7 @@ public final class DatasetGenerator {
                 default:
                     break;
             }
-            target(spec, q, k, corrected, target);
+            target(spec, axis, q, k, corrected, target);
             out.add(q, target, valid);
         }
         excludedOut[0] = excluded;
@@ -104,11 +106,19 @@ public final class DatasetGenerator {
      * hemisphere: {@code k}, or {@code k q} (already there: {@code <k q, q> = k.w >= 0}). On the canonical one the
      * same times the sign that gives {@code k q} a non-negative {@code w}, applied by negation: exact, so a valid
      * input's correction is exactly {@code +-1}, and where the sign is 1 the target is the input sheet's, bit for
-     * bit. {@code corrected} is scratch space.
+     * bit. Target {@code endpoint}: {@code (0, b)} with {@code b = (k q) a (k q)*} for the limb's rest direction
+     * {@code a}, which is {@code q a q*} bit for bit when {@code k} is the identity (and for {@code -q} as for
+     * {@code q}). {@code corrected} is scratch space.
      */
-    static void target(DatasetSpec spec, double[] q, double[] k, double[] corrected, double[] target) {
-        boolean correction = spec.target() == TargetKind.CORRECTION;
+    static void target(DatasetSpec spec, Vec3 a, double[] q, double[] k, double[] corrected, double[] target) {
         QuaternionArrays.multiply(k, 0, q, 0, corrected, 0);
+        if (spec.target() == TargetKind.ENDPOINT) {
+            target[0] = 0;
+            QuaternionArrays.rotate(corrected[0], corrected[1], corrected[2], corrected[3], a.x(), a.y(), a.z(),
+                    target, 1);
+            return;
+        }
+        boolean correction = spec.target() == TargetKind.CORRECTION;
         double sign = spec.targetHemisphere().sign(corrected, 0);
         for (int c = 0; c < 4; c++) {
             // k depends on the rotation only, not on q's sign; k q is on the input's side

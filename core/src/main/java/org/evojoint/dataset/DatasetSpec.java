@@ -24,7 +24,8 @@ import org.evojoint.io.InvalidValueException;
  * @param inputMode    what the networks trained on this dataset are fed ({@link InputMode}); the generated
  *                     patterns are the same either way
  * @param targetHemisphere which of the two quaternions of each corrected orientation the targets stand for
- *                     ({@link TargetHemisphere}); the inputs are the same either way
+ *                     ({@link TargetHemisphere}); the inputs are the same either way. Only {@code input} with
+ *                     target {@code endpoint}, whose targets are directions
  * @param boundaryFocus when present, the training split's exact share of patterns near the boundary
  *                     ({@link BoundaryFocus}); the other splits are drawn as without it. Not with
  *                     {@code invalidShare}: the two quotas would need a joint one over four classes
@@ -77,6 +78,10 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
         present("dataset.boundaryShare", boundaryFocus);
         if (invalidShare.isPresent()) {
             numberIn("dataset.invalidShare", invalidShare.getAsDouble(), 0, 1);
+        }
+        if (target == TargetKind.ENDPOINT && targetHemisphere == TargetHemisphere.CANONICAL) {
+            throw new InvalidValueException("dataset.targetHemisphere", "\"canonical\" cannot be combined with"
+                    + " dataset.target \"endpoint\" (a limb direction has no second quaternion); use \"input\"");
         }
         if (invalidShare.isPresent() && boundaryFocus.isPresent()) {
             throw new InvalidValueException("dataset.boundaryShare", "cannot be combined with dataset.invalidShare"

@@ -20,7 +20,9 @@ import org.evojoint.quaternion.Vec3;
  * <p>How the output is applied in swing mode (docs/net-format.md): with target {@code correction} the unit
  * output {@code o} is the correction {@code k} and the corrected orientation is {@code k q}; with target
  * {@code corrected} the output approximates {@code k s}, so {@code k = o s*} and the corrected orientation is
- * {@code k q} (which is {@code o} itself, up to sign, when {@code q} is its own swing).
+ * {@code k q} (which is {@code o} itself, up to sign, when {@code q} is its own swing); with target
+ * {@code endpoint} the output's direction {@code b^} gives {@code k = between(u, b^)}, {@code u} the endpoint of
+ * the network input (which is {@code q}'s), and the corrected orientation is {@code k q}.
  */
 public enum InputMode implements Labeled {
     /** The swing of {@code q} about the limb axis, on the hemisphere {@code w >= 0}; the default for new nets. */
@@ -163,8 +165,9 @@ public enum InputMode implements Labeled {
                 in[c][i] = s[c];
                 out[c][i] = tg[c][i];
             }
-            // a pattern that is its own swing keeps its target, and so does a correction on the input's sheet
-            if (same || correction && !canonical) {
+            // a pattern that is its own swing keeps its target, and so do a correction on the input's sheet and an
+            // endpoint (s a s* = q a q*: the same limb direction, so the same nearest valid one)
+            if (same || correction && !canonical || target == TargetKind.ENDPOINT) {
                 continue;
             }
             if (correction) {

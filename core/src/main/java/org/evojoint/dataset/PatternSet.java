@@ -2,6 +2,7 @@ package org.evojoint.dataset;
 
 import java.util.Arrays;
 
+import org.evojoint.constraint.Joint;
 import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.QuaternionArrays;
 
@@ -93,19 +94,23 @@ public final class PatternSet {
     }
 
     /**
-     * The target representation these patterns are consistent with, judged by their valid patterns: with
-     * {@code correction} those have exactly the identity (or, on the canonical target hemisphere, its negation) as
-     * target, with {@code corrected} exactly their input (or its negation). Null when the valid patterns fit
-     * neither, or both (for example when there are none).
+     * The target representation these patterns are consistent with: with {@code correction} the valid patterns
+     * have exactly the identity (or, on the canonical target hemisphere, its negation) as target, with
+     * {@code corrected} exactly their input (or its negation), with {@code endpoint} every pattern has a pure
+     * quaternion target ({@code w} exactly 0) whose {@code (x, y, z)} is unit (within
+     * {@link Joint#UNIT_TOLERANCE}, the inputs' tolerance). A valid pattern's target has {@code w = +-1},
+     * {@code +-q.w} or 0 for the three kinds, so one valid input with {@code w != 0} tells them apart. Null when
+     * the patterns fit none of the kinds, or more than one (for example when there are no valid patterns).
      */
     public TargetKind inferTarget() {
-        boolean identity = true, input = true;
-        for (int i = 0; i < size && (identity || input); i++) {
+        boolean identity = true, input = true, endpoint = true;
+        for (int i = 0; i < size && (identity || input || endpoint); i++) {
+            double w = out[0][i], x = out[1][i], y = out[2][i], z = out[3][i];
+            endpoint &= w == 0 && Math.abs(Math.sqrt(x * x + y * y + z * z) - 1) <= Joint.UNIT_TOLERANCE;
             if (!valid[i]) {
                 continue;
             }
-            double w = out[0][i];
-            identity &= (w == 1 || w == -1) && out[1][i] == 0 && out[2][i] == 0 && out[3][i] == 0;
+            identity &= (w == 1 || w == -1) && x == 0 && y == 0 && z == 0;
             boolean same = true, opposite = true;
             for (int c = 0; c < 4; c++) {
                 same &= out[c][i] == in[c][i];
@@ -113,7 +118,11 @@ public final class PatternSet {
             }
             input &= same || opposite;
         }
-        return identity == input ? null : identity ? TargetKind.CORRECTION : TargetKind.CORRECTED;
+        int fits = (identity ? 1 : 0) + (input ? 1 : 0) + (endpoint ? 1 : 0);
+        if (fits != 1) {
+            return null;
+        }
+        return identity ? TargetKind.CORRECTION : input ? TargetKind.CORRECTED : TargetKind.ENDPOINT;
     }
 
     /**
@@ -121,9 +130,13 @@ public final class PatternSet {
      * corrected orientation ({@code t q} for {@code correction}, {@code t} for {@code corrected}) on its input's
      * side ({@code <t q, q> = t.w >= 0}, respectively {@code <t, q> >= 0}) they fit {@link TargetHemisphere#INPUT};
      * with every corrected orientation canonical they fit {@link TargetHemisphere#CANONICAL}. Null when they fit
-     * neither, or both (as every set whose inputs and corrected orientations all have {@code w > 0} does).
+     * neither, or both (as every set whose inputs and corrected orientations all have {@code w > 0} does), and
+     * always for {@code endpoint}, whose directions have no hemisphere.
      */
     public TargetHemisphere inferTargetHemisphere(TargetKind kind) {
+        if (kind == TargetKind.ENDPOINT) {
+            return null;
+        }
         boolean inputSide = true, canonical = true;
         double[] t = new double[4], q = new double[4], c = new double[4];
         for (int i = 0; i < size && (inputSide || canonical); i++) {

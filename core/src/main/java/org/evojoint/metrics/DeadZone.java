@@ -2,6 +2,7 @@ package org.evojoint.metrics;
 
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.quaternion.QuaternionArrays;
+import org.evojoint.quaternion.Vec3;
 
 /**
  * A smooth dead zone on a network's correction: the rotation angle {@code theta} of the correction {@code k} is
@@ -87,12 +88,15 @@ public record DeadZone(double startDeg, double endDeg) {
     }
 
     /**
-     * Applies the zone to a network's unit output {@code o[0..3]} in place, for a network fed {@code s} (the
-     * orientation, or its swing): for target {@code correction} the output is the correction; for
-     * {@code corrected} the correction is {@code o s*}, and the output becomes {@code k' s}. An output the zone
-     * does not change (turn at or above its end) is left as it is, bit for bit.
+     * Applies the zone to a network's unit output {@code o[0..3]} ({@link Metrics#unitOutput}) in place, for a
+     * network fed {@code p} (the orientation, or its swing): for target {@code correction} the output is the
+     * correction; for {@code corrected} the correction is {@code o p*}, and the output becomes {@code k' p}; for
+     * {@code endpoint} the correction is {@code between(u, b^)} ({@link Metrics#endpointCorrection}), and the output
+     * becomes {@code (0, k' u k'*)}, the direction turned by the zoned correction ({@code (0, u)} for the identity).
+     * An output the zone does not change (turn at or above its end) is left as it is, bit for bit.
      */
-    public void applyToOutput(double[] o, double sw, double sx, double sy, double sz, TargetKind target) {
+    public void applyToOutput(double[] o, double pw, double px, double py, double pz, Vec3 limbAxis,
+                              TargetKind target) {
         if (!active()) {
             return;
         }
@@ -101,13 +105,24 @@ public record DeadZone(double startDeg, double endDeg) {
             return;
         }
         double[] k = new double[4];
-        QuaternionArrays.multiply(o[0], o[1], o[2], o[3], sw, -sx, -sy, -sz, k, 0); // k = o s*
+        if (target == TargetKind.ENDPOINT) {
+            Metrics.endpointCorrection(o, pw, px, py, pz, limbAxis, k);
+        } else {
+            QuaternionArrays.multiply(o[0], o[1], o[2], o[3], pw, -px, -py, -pz, k, 0); // k = o p*
+        }
         double vn = Math.sqrt(k[1] * k[1] + k[2] * k[2] + k[3] * k[3]);
         if (ramp(2 * Math.atan2(vn, Math.abs(k[0]))) == 1) {
             return;
         }
         applyToCorrection(k);
-        QuaternionArrays.multiply(k[0], k[1], k[2], k[3], sw, sx, sy, sz, o, 0);
+        if (target == TargetKind.ENDPOINT) {
+            double[] u = new double[3];
+            QuaternionArrays.rotate(pw, px, py, pz, limbAxis.x(), limbAxis.y(), limbAxis.z(), u, 0);
+            o[0] = 0;
+            QuaternionArrays.rotate(k[0], k[1], k[2], k[3], u[0], u[1], u[2], o, 1);
+        } else {
+            QuaternionArrays.multiply(k[0], k[1], k[2], k[3], pw, px, py, pz, o, 0);
+        }
     }
 
     /**

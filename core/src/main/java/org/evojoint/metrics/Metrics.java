@@ -36,6 +36,15 @@ import org.evojoint.quaternion.Vec3;
  *   <li>Validity: the network classifies a pattern invalid when its correction turns by more than the
  *       threshold: the rotation angle of {@code o} (target {@code correction}), or the angle between {@code o}
  *       and the input (target {@code corrected}).</li>
+ *   <li>Target {@code endpoint}: the output's {@code (x, y, z)} is the network's limb direction {@code b^}
+ *       (normalised; a zero or non-finite one counts as the limb's own direction {@code u}, that is the
+ *       identity), its {@code w} is ignored; the correction is {@code between(u, b^)} with {@code u = p a p*}
+ *       for the network input {@code p} ({@link #unitOutput}, {@link #endpointCorrection}), and the ideal
+ *       corrected orientation is {@code between(u, b) q}. The measures on the raw output compare it with the
+ *       target {@code (0, b)} it was trained on: the raw Pythagorean error is {@code |(o.x, o.y, o.z) - b|}, the
+ *       4-D distances are {@code |o - (0, b)|} (raw) and {@code |(0, b^) - (0, b)|} (normalised), with no
+ *       nearer-of-two: {@code -b} is another direction. The turn is the angle between {@code u} and
+ *       {@code b^}.</li>
  *   <li>Input mode ({@link InputMode}): in swing mode the network is fed the swing {@code s} of each input
  *       {@code q}; its correction {@code k} ({@code o}, or {@code o s*} for target {@code corrected}) is applied
  *       to {@code q} itself and compared with {@code q}'s own target. SSE then compares the outputs with the
@@ -166,33 +175,45 @@ public final class Metrics {
                 o[c] = outputs[c][i];
                 raw[c] = o[c];
             }
-            unitOrIdentity(o);
+            double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
+            double sw = s[0][i], sx = s[1][i], sy = s[2][i], sz = s[3][i];
+            unitOutput(o, sw, sx, sy, sz, limbAxis, target);
             if (!Double.isFinite(raw[0] + raw[1] + raw[2] + raw[3])) {
                 System.arraycopy(o, 0, raw, 0, 4); // no length to show: counts as the identity, as below
             }
-            double qw = in[0][i], qx = in[1][i], qy = in[2][i], qz = in[3][i];
-            double sw = s[0][i], sx = s[1][i], sy = s[2][i], sz = s[3][i];
             if (zone.active()) {
-                zoned(zone, o, raw, sw, sx, sy, sz, target);
+                zoned(zone, o, raw, sw, sx, sy, sz, limbAxis, target);
             }
-            double d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
-            double d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
-            networkCorrected(raw, qw, qx, qy, qz, sw, sx, sy, sz, target, rawNet);
-            networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, target, net);
+            boolean endpoint = target == TargetKind.ENDPOINT;
+            double d4Raw = endpoint ? distance4dDirect(raw, ft, i) : distance4d(raw, ft[0][i], ft[1][i], ft[2][i],
+                    ft[3][i]);
+            double d4 = endpoint ? distance4dDirect(o, ft, i) : distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
+            networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, limbAxis, target, net);
             if (target == TargetKind.CORRECTION) {
                 QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], qw, qx, qy, qz, ideal, 0);
+            } else if (endpoint) { // between(u, b) q, the arithmetic of the exact correction
+                QuaternionArrays.rotate(qw, qx, qy, qz, limbAxis.x(), limbAxis.y(), limbAxis.z(), eIdeal, 0);
+                QuaternionArrays.between(eIdeal[0], eIdeal[1], eIdeal[2], tg[1][i], tg[2][i], tg[3][i], ideal, 0);
+                QuaternionArrays.multiply(ideal[0], ideal[1], ideal[2], ideal[3], qw, qx, qy, qz, ideal, 0);
             } else {
                 for (int c = 0; c < 4; c++) {
                     ideal[c] = tg[c][i];
                 }
             }
-            double turn = turn(o, sw, sx, sy, sz, target);
+            double turn = turn(o, sw, sx, sy, sz, limbAxis, target);
             QuaternionArrays.rotate(net[0], net[1], net[2], net[3], limbAxis.x(), limbAxis.y(), limbAxis.z(), eNet, 0);
             QuaternionArrays.rotate(ideal[0], ideal[1], ideal[2], ideal[3], limbAxis.x(), limbAxis.y(), limbAxis.z(),
                     eIdeal, 0);
             double dx = eNet[0] - eIdeal[0], dy = eNet[1] - eIdeal[1], dz = eNet[2] - eIdeal[2];
             double py = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            sandwich(rawNet, limbAxis, eRaw);
+            if (endpoint) { // the raw output's own direction, at its length
+                eRaw[0] = raw[1];
+                eRaw[1] = raw[2];
+                eRaw[2] = raw[3];
+            } else {
+                networkCorrected(raw, qw, qx, qy, qz, sw, sx, sy, sz, limbAxis, target, rawNet);
+                sandwich(rawNet, limbAxis, eRaw);
+            }
             double rx = eRaw[0] - eIdeal[0], ry = eRaw[1] - eIdeal[1], rz = eRaw[2] - eIdeal[2];
             double pyRaw = Math.sqrt(rx * rx + ry * ry + rz * rz);
             sumPyRaw += pyRaw;
@@ -228,14 +249,22 @@ public final class Metrics {
 
     /**
      * The unit output {@code o} through the dead zone, and the raw output {@code raw} replaced by the result at
-     * the raw output's length (a zero raw output stays zero).
+     * the raw output's length (a zero raw output stays zero); for target {@code endpoint} the raw output's
+     * {@code (x, y, z)} by the zoned direction at its length, its ignored {@code w} kept.
      */
     private static void zoned(DeadZone zone, double[] o, double[] raw, double sw, double sx, double sy, double sz,
-                              TargetKind target) {
+                              Vec3 limbAxis, TargetKind target) {
         double before0 = o[0], before1 = o[1], before2 = o[2], before3 = o[3];
-        zone.applyToOutput(o, sw, sx, sy, sz, target);
+        zone.applyToOutput(o, sw, sx, sy, sz, limbAxis, target);
         if (o[0] == before0 && o[1] == before1 && o[2] == before2 && o[3] == before3) {
             return; // unchanged: the raw output too, bit for bit
+        }
+        if (target == TargetKind.ENDPOINT) {
+            double len = Math.sqrt(raw[1] * raw[1] + raw[2] * raw[2] + raw[3] * raw[3]);
+            for (int c = 1; c < 4; c++) {
+                raw[c] = o[c] * len;
+            }
+            return;
         }
         double len = Math.sqrt(raw[0] * raw[0] + raw[1] * raw[1] + raw[2] * raw[2] + raw[3] * raw[3]);
         for (int c = 0; c < 4; c++) {
@@ -258,9 +287,9 @@ public final class Metrics {
             for (int c = 0; c < 4; c++) {
                 o[c] = outputs[c][i];
             }
-            unitOrIdentity(o);
-            zone.applyToOutput(o, s[0][i], s[1][i], s[2][i], s[3][i], target);
-            turns[i] = turn(o, s[0][i], s[1][i], s[2][i], s[3][i], target);
+            unitOutput(o, s[0][i], s[1][i], s[2][i], s[3][i], limbAxis, target);
+            zone.applyToOutput(o, s[0][i], s[1][i], s[2][i], s[3][i], limbAxis, target);
+            turns[i] = turn(o, s[0][i], s[1][i], s[2][i], s[3][i], limbAxis, target);
         }
         return turns;
     }
@@ -305,6 +334,12 @@ public final class Metrics {
         return Math.sqrt(Math.min(mw * mw + mx * mx + my * my + mz * mz, pw * pw + px * px + py * py + pz * pz));
     }
 
+    /** {@code |o - t_i|}: the plain 4-D distance from {@code o[0..3]} to the {@code i}-th of {@code t[c][i]}. */
+    private static double distance4dDirect(double[] o, double[][] t, int i) {
+        double dw = o[0] - t[0][i], dx = o[1] - t[1][i], dy = o[2] - t[2][i], dz = o[3] - t[3][i];
+        return Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
+    }
+
     /**
      * Writes {@code p v p*} to {@code out}: for a unit {@code p} the rotation of {@code v}, for any other the
      * rotation scaled by {@code |p|^2} (what applying an unnormalised output does to the limb).
@@ -320,26 +355,31 @@ public final class Metrics {
 
     /**
      * Writes to {@code out[0..3]} the network-corrected orientation for the unit output {@code o} (see
-     * {@link #unitOrIdentity}) and the input {@code q} fed to the network as itself: {@code o q} for target
-     * {@code correction}, {@code o} for {@code corrected}.
+     * {@link #unitOutput}) and the input {@code q} fed to the network as itself: {@code o q} for target
+     * {@code correction}, {@code o} for {@code corrected}, {@code between(u, b^) q} for {@code endpoint}.
      */
-    public static void networkCorrected(double[] o, double qw, double qx, double qy, double qz, TargetKind target,
-                                        double[] out) {
-        networkCorrected(o, qw, qx, qy, qz, qw, qx, qy, qz, target, out);
+    public static void networkCorrected(double[] o, double qw, double qx, double qy, double qz, Vec3 limbAxis,
+                                        TargetKind target, double[] out) {
+        networkCorrected(o, qw, qx, qy, qz, qw, qx, qy, qz, limbAxis, target, out);
     }
 
     /**
      * Writes to {@code out[0..3]} the network-corrected orientation for the unit output {@code o} of a network fed
      * {@code s} for the input {@code q} ({@code s = q}, or its swing): the correction is {@code k = o} (target
-     * {@code correction}) or {@code k = o s*} (target {@code corrected}), applied as {@code k q}. When
-     * {@code s = +-q} the corrected orientation is {@code o} itself (the same rotation as {@code o s* q}, without
+     * {@code correction}), {@code k = o s*} (target {@code corrected}) or {@code k = between(u, b^)}
+     * ({@code endpoint}, {@link #endpointCorrection}), applied as {@code k q}. When {@code s = +-q} the corrected
+     * orientation of target {@code corrected} is {@code o} itself (the same rotation as {@code o s* q}, without
      * its rounding), so both input modes agree bit for bit where the swing is the input. The single-query and
-     * batch correction paths use it too, so that all apply a network the same way.
+     * batch correction paths use it too, so that all apply a network the same way. {@code out} may not alias
+     * {@code o}.
      */
     public static void networkCorrected(double[] o, double qw, double qx, double qy, double qz, double sw, double sx,
-                                        double sy, double sz, TargetKind target, double[] out) {
+                                        double sy, double sz, Vec3 limbAxis, TargetKind target, double[] out) {
         if (target == TargetKind.CORRECTION) {
             QuaternionArrays.multiply(o[0], o[1], o[2], o[3], qw, qx, qy, qz, out, 0);
+        } else if (target == TargetKind.ENDPOINT) {
+            endpointCorrection(o, sw, sx, sy, sz, limbAxis, out);
+            QuaternionArrays.multiply(out[0], out[1], out[2], out[3], qw, qx, qy, qz, out, 0);
         } else if ((sw == qw && sx == qx && sy == qy && sz == qz) || (sw == -qw && sx == -qx && sy == -qy && sz == -qz)) {
             System.arraycopy(o, 0, out, 0, 4);
         } else {
@@ -350,15 +390,67 @@ public final class Metrics {
     }
 
     /**
-     * The angle in radians by which the network's correction turns, for the unit output {@code o} and the
-     * network's input {@code q} (the orientation, or its swing in swing mode): the rotation angle of {@code o}
-     * (target {@code correction}) or the angle between {@code o} and {@code q} (target {@code corrected}). Above the threshold the network classifies the input invalid.
+     * Writes to {@code k[0..3]} the correction of an {@code endpoint} network's unit output {@code o} (see
+     * {@link #unitOutput}) for the network input {@code p}: {@code between(u, b^)}, the minimal rotation taking the
+     * limb endpoint {@code u = p a p*} to the output's direction {@code b^ = (o.x, o.y, o.z)}, by the arithmetic
+     * of the exact correction ({@link QuaternionArrays#between}). The identity, exactly, when {@code b^ = u}.
+     * {@code k} may not alias {@code o}.
      */
-    public static double turn(double[] o, double qw, double qx, double qy, double qz, TargetKind target) {
+    public static void endpointCorrection(double[] o, double pw, double px, double py, double pz, Vec3 limbAxis,
+                                          double[] k) {
+        QuaternionArrays.rotate(pw, px, py, pz, limbAxis.x(), limbAxis.y(), limbAxis.z(), k, 0);
+        QuaternionArrays.between(k[0], k[1], k[2], o[1], o[2], o[3], k, 0);
+    }
+
+    /**
+     * The angle in radians by which the network's correction turns, for the unit output {@code o} and the
+     * network's input {@code p} (the orientation, or its swing in swing mode): the rotation angle of {@code o}
+     * (target {@code correction}), the angle between {@code o} and {@code p} (target {@code corrected}), or the
+     * rotation angle of {@link #endpointCorrection} (target {@code endpoint}: the angle between the limb endpoint
+     * and the output's direction). Above the threshold the network classifies the input invalid.
+     */
+    public static double turn(double[] o, double pw, double px, double py, double pz, Vec3 limbAxis,
+                              TargetKind target) {
         if (target == TargetKind.CORRECTION) {
-            return 2 * Math.atan2(Math.sqrt(o[1] * o[1] + o[2] * o[2] + o[3] * o[3]), Math.abs(o[0]));
+            return correctionAngle(o);
         }
-        return QuaternionArrays.geodesicAngle(o[0], o[1], o[2], o[3], qw, qx, qy, qz);
+        if (target == TargetKind.ENDPOINT) {
+            double[] k = new double[4];
+            endpointCorrection(o, pw, px, py, pz, limbAxis, k);
+            return correctionAngle(k);
+        }
+        return QuaternionArrays.geodesicAngle(o[0], o[1], o[2], o[3], pw, px, py, pz);
+    }
+
+    /** The rotation angle {@code 2 atan2(|v|, |w|)} of the unit quaternion {@code k = (w, v)}. */
+    private static double correctionAngle(double[] k) {
+        return 2 * Math.atan2(Math.sqrt(k[1] * k[1] + k[2] * k[2] + k[3] * k[3]), Math.abs(k[0]));
+    }
+
+    /**
+     * Makes the raw output {@code o} of a network fed {@code p} the unit output the metrics apply, in place: for
+     * targets {@code correction} and {@code corrected} {@code o} normalised ({@link #unitOrIdentity}); for
+     * {@code endpoint} {@code (0, b^)}, {@code b^} the output's {@code (x, y, z)} normalised as
+     * {@link QuaternionArrays#normalizeInPlace} does it, or, when that is zero or not finite, the limb endpoint
+     * {@code u = p a p*} (so that the correction is the identity, as a zero output's is for the others).
+     */
+    public static void unitOutput(double[] o, double pw, double px, double py, double pz, Vec3 limbAxis,
+                                  TargetKind target) {
+        if (target != TargetKind.ENDPOINT) {
+            unitOrIdentity(o);
+            return;
+        }
+        double x = o[1], y = o[2], z = o[3];
+        double n = Math.sqrt(x * x + y * y + z * z);
+        o[0] = 0;
+        if (n > 0 && Double.isFinite(n)) {
+            double inv = 1 / n;
+            o[1] = x * inv;
+            o[2] = y * inv;
+            o[3] = z * inv;
+        } else {
+            QuaternionArrays.rotate(pw, px, py, pz, limbAxis.x(), limbAxis.y(), limbAxis.z(), o, 1);
+        }
     }
 
     /** Normalises {@code o} in place; a zero or non-finite quaternion becomes the identity. */

@@ -71,11 +71,14 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
 
     public static final String FORMAT = "evojoint-net";
     /**
-     * The newest version, written for nets with a dead zone ({@code io.deadZone}); the others are written as
-     * version 3 (targets on the canonical hemisphere, {@code io.targetHemisphere}) or 2, byte for byte as before
-     * those keys, and versions 1 to 3 are read.
+     * The newest version, written for nets with target {@code endpoint} (a new {@code io.target} label, which an
+     * older reader refuses); the others are written as version 4 (a dead zone, {@code io.deadZone}), 3 (targets on
+     * the canonical hemisphere, {@code io.targetHemisphere}) or 2, byte for byte as before those keys, and
+     * every older version is read.
      */
-    public static final int VERSION = 4;
+    public static final int VERSION = 5;
+    /** The version of nets with a dead zone and without target {@code endpoint}. */
+    public static final int VERSION_DEAD_ZONE = 4;
     /** The version of nets without a dead zone whose targets are on the canonical hemisphere. */
     public static final int VERSION_CANONICAL_HEMISPHERE = 3;
     /** The version of nets whose targets are on the input's hemisphere. */
@@ -103,6 +106,10 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         Objects.requireNonNull(inputMode, "inputMode");
         Objects.requireNonNull(constraint, "constraint");
         Objects.requireNonNull(deadZone, "deadZone");
+        if (target == TargetKind.ENDPOINT && targetHemisphere != TargetHemisphere.INPUT) {
+            throw new IllegalArgumentException("io.targetHemisphere: \"" + targetHemisphere.label() + "\" cannot be"
+                    + " combined with io.target \"endpoint\" (a limb direction has no second quaternion)");
+        }
         network = network.foldGains();
         if (network.topology().inputCount() != 4 || network.topology().outputCount() != 4) {
             throw new IllegalArgumentException("evojoint nets have 4 inputs and 4 outputs");
@@ -162,7 +169,7 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         Topology t = network.topology();
         ObjectNode root = F.objectNode();
         root.put("format", FORMAT);
-        root.put("version", deadZone.active() ? VERSION
+        root.put("version", target == TargetKind.ENDPOINT ? VERSION : deadZone.active() ? VERSION_DEAD_ZONE
                 : targetHemisphere == TargetHemisphere.INPUT ? VERSION_INPUT_HEMISPHERE : VERSION_CANONICAL_HEMISPHERE);
         ArrayNode nodes = root.putArray("nodes");
         int firstOutput = t.nodeCount() - t.outputCount();
@@ -242,6 +249,11 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         components(io, "inputs");
         components(io, "outputs");
         TargetKind target = io.requiredChoice("target", TargetKind.class);
+        if (target == TargetKind.ENDPOINT && version < VERSION) {
+            // the label is version 5's: an older file with it was not written by an evojoint that knew its meaning
+            throw io.fail("target", "\"endpoint\" needs net format version " + VERSION + ", the file is version "
+                    + version);
+        }
         TargetHemisphere hemisphere = io.choice("targetHemisphere", TargetHemisphere.INPUT, TargetHemisphere.class);
         InputMode mode = io.choice("inputMode", InputMode.QUATERNION, InputMode.class);
         Vec3 limbAxis = ConfigReader.requiredDirection(io, "limbAxis");
