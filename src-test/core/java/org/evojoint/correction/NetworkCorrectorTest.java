@@ -69,7 +69,7 @@ class NetworkCorrectorTest {
             Rng rng = Rng.seeded(k);
             Topology t = Nets.randomTopology(rng, 1 + k, 0.6, k % 2 == 0);
             Network net = Network.of(t, Nets.randomParams(t, 2, rng));
-            TargetKind target = TargetKind.values()[k % 2];
+            TargetKind target = TargetKind.values()[k % 3];
             InputMode mode = InputMode.values()[(k / 2) % 2];
             NetFile nf = new NetFile(net, target, mode, k < 4 ? Vec3.Y : new Vec3(0.2, 1, -0.3), k % 3 == 0 ? POLYGON
                     : new ConstraintConfig.Cone(k < 4 ? Vec3.Y : new Vec3(0.2, 1, -0.3), 25), null);

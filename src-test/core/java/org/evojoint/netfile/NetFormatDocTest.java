@@ -18,6 +18,8 @@ import java.util.regex.Pattern;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetHemisphere;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.metrics.DeadZone;
 import org.evojoint.network.Network;
 import org.junit.jupiter.api.BeforeAll;
@@ -118,6 +120,19 @@ class NetFormatDocTest {
             docs.add(nf.withDeadZone(new DeadZone(DeadZone.percentile(turns, 30), DeadZone.percentile(turns, 70)))
                     .toJson());
         }
+        int endpoints = docs.size();
+        for (int d = 1; d < zoned; d += 2) { // the same networks with target endpoint, every third with a dead zone
+            NetFile nf = NetFile.fromJson(docs.get(d), Path.of("net.json"));
+            NetFile ep = new NetFile(nf.network(), TargetKind.ENDPOINT, TargetHemisphere.INPUT, nf.inputMode(),
+                    nf.limbAxis(), nf.constraint(), nf.provenance());
+            if (d % 3 == 1) {
+                org.evojoint.correction.CorrectionComparison[] c = new org.evojoint.correction.CorrectionComparison[n];
+                new org.evojoint.correction.NetworkCorrector(ep).compare(in, n, c);
+                double[] turns = java.util.Arrays.stream(c).mapToDouble(x -> x.turnDeg()).toArray();
+                ep = ep.withDeadZone(new DeadZone(DeadZone.percentile(turns, 30), DeadZone.percentile(turns, 70)));
+            }
+            docs.add(ep.toJson());
+        }
         List<Path> files = new ArrayList<>();
         for (int d = 0; d < docs.size(); d++) {
             files.add(Files.writeString(dir.resolve("net" + d + ".json"), Json.write(docs.get(d))));
@@ -142,8 +157,8 @@ class NetFormatDocTest {
                 }
             }
             if (d >= zoned) {
-                // the dead zone's sin, cos and atan2 are the platform's: the outputs agree bit for bit, the
-                // corrected orientations to rounding
+                // the dead zone's and the endpoint target's sin, cos and atan2 are the platform's: the outputs
+                // agree bit for bit, the corrected orientations to rounding
                 for (int c = 0; c < 8; c++) {
                     double[] p = python.get(d)[c];
                     if (c < 4) {
@@ -154,18 +169,19 @@ class NetFormatDocTest {
                         }
                     }
                 }
-                assertThat(zonedDiff).as("net %d (dead zone): Python and Java corrected orientations", d)
-                        .isLessThan(1e-13);
+                assertThat(zonedDiff).as("net %d (dead zone or endpoint): Python and Java corrected orientations",
+                        d).isLessThan(1e-13);
                 continue;
             }
             assertThat(python.get(d)).as("net %d (%s mode): Python and Java raw outputs and corrected orientations"
                     + " (largest difference so far %s)", d, nf.inputMode().label(), maxDiff).isEqualTo(java);
         }
-        assertThat(docs.size() - zoned).as("nets with a dead zone").isGreaterThanOrEqualTo(10);
+        assertThat(endpoints - zoned).as("nets with a dead zone").isGreaterThanOrEqualTo(10);
+        assertThat(docs.size() - endpoints).as("endpoint nets").isGreaterThanOrEqualTo(15);
         assertThat(swingNets).as("nets in swing mode among %d", docs.size()).isBetween(3, docs.size() - 3);
         System.out.printf("net-format.md Python evaluator: %d outputs and corrections of %d nets (%d in swing mode),"
-                + " largest difference %s; %d more with a dead zone, corrected to %s%n", compared, zoned, swingNets,
-                maxDiff, docs.size() - zoned, zonedDiff);
+                + " largest difference %s; %d more with a dead zone or target endpoint, corrected to %s%n", compared,
+                zoned, swingNets, maxDiff, docs.size() - zoned, zonedDiff);
     }
 
     @Test
