@@ -27,7 +27,7 @@ class CliCorrectTest {
     @TempDir
     static Path dir;
 
-    static TrainedNets.Fixture correction, corrected;
+    static TrainedNets.Fixture correction, corrected, endpoint;
 
     /** Invalid: the limb (Y) is turned 70 degrees about X, 50 degrees outside the 20-degree cone. */
     static final Quaternion OUTSIDE = Quaternion.fromAxisAngle(new Vec3(1, 0, 0), Math.toRadians(70));
@@ -39,10 +39,11 @@ class CliCorrectTest {
     static void trainNets() {
         correction = TrainedNets.write(dir, TargetKind.CORRECTION);
         corrected = TrainedNets.write(dir, TargetKind.CORRECTED);
+        endpoint = TrainedNets.write(dir, TargetKind.ENDPOINT);
     }
 
     private static TrainedNets.Fixture fixture(TargetKind kind) {
-        return kind == TargetKind.CORRECTION ? correction : corrected;
+        return kind == TargetKind.CORRECTION ? correction : kind == TargetKind.CORRECTED ? corrected : endpoint;
     }
 
     private static JsonNode json(Path net, Quaternion q, String... more) throws Exception {
@@ -80,12 +81,20 @@ class CliCorrectTest {
             assertThat(quaternion(j.get("output"))).isEqualTo(Quaternion.of(raw, 0));
             Quaternion o = Quaternion.of(raw, 0).normalize();
             Quaternion netCorrected = kind == TargetKind.CORRECTION ? o.multiply(q) : o;
+            if (kind == TargetKind.ENDPOINT) { // the minimal turn from the endpoint to the output's direction
+                Vec3 b = new Vec3(raw[1], raw[2], raw[3]);
+                netCorrected = Quaternion.between(q.rotate(net.limbAxis()), b).multiply(q);
+            }
             assertThat(quaternion(j.get("network").get("corrected")).equals(netCorrected, 1e-15)).isTrue();
             assertThat(quaternion(j.get("network").get("correction")).multiply(q).equals(netCorrected, 1e-15))
                     .isTrue();
 
             // a one-pattern dataset evaluated by Metrics gives the same angle, distance and classification
             Quaternion target = kind == TargetKind.CORRECTION ? exact.correction() : exact.corrected();
+            if (kind == TargetKind.ENDPOINT) {
+                Vec3 b = exact.corrected().rotate(net.limbAxis());
+                target = new Quaternion(0, b.x(), b.y(), b.z());
+            }
             PatternSet one = PatternSet.of(column(q), column(target), new boolean[] {exact.valid()});
             ErrorReport m = Metrics.evaluate(one, column(Quaternion.of(raw, 0)), kind, net.limbAxis(), 1.0);
             assertThat(j.get("angleDeg").asDouble()).isEqualTo(m.meanAngularDeg());

@@ -31,16 +31,17 @@ class CliEvalTest {
     @TempDir
     static Path dir;
 
-    static TrainedNets.Fixture correction, corrected;
+    static TrainedNets.Fixture correction, corrected, endpoint;
 
     @BeforeAll
     static void trainNets() {
         correction = TrainedNets.write(dir, TargetKind.CORRECTION);
         corrected = TrainedNets.write(dir, TargetKind.CORRECTED);
+        endpoint = TrainedNets.write(dir, TargetKind.ENDPOINT);
     }
 
     private static TrainedNets.Fixture fixture(TargetKind kind) {
-        return kind == TargetKind.CORRECTION ? correction : corrected;
+        return kind == TargetKind.CORRECTION ? correction : kind == TargetKind.CORRECTED ? corrected : endpoint;
     }
 
     /** What eval must report, computed here straight from the library. */

@@ -27,6 +27,7 @@ class CliNetErrorsTest {
         TrainedNets.Fixture f = TrainedNets.write(dir, TargetKind.CORRECTION);
         Path net = f.net(), csv = f.csv(), out = dir.resolve("never.csv");
         Path correctedCsv = TrainedNets.write(dir, TargetKind.CORRECTED).csv();
+        TrainedNets.Fixture endpoint = TrainedNets.write(dir, TargetKind.ENDPOINT);
         Path missing = dir.resolve("missing.json");
         Path notJson = file("not.json", "{\"format\": \"evojoint-net\",\n \"version\": 1,,}");
         Path badWeight = file("bad-weight.json", Files.readString(net).replaceFirst("\"weight\" : [^,\\n]+",
@@ -64,6 +65,12 @@ class CliNetErrorsTest {
                 Arguments.of("eval: dataset of another target kind", ExitCodes.BAD_INPUT,
                         new Object[] {"eval", net, "--data", correctedCsv, "--out", out},
                         "its targets are corrected quaternions, but the net outputs correction quaternions"),
+                Arguments.of("eval: an endpoint dataset for a correction net", ExitCodes.BAD_INPUT,
+                        new Object[] {"eval", net, "--data", endpoint.csv(), "--out", out},
+                        "its targets are endpoint quaternions, but the net outputs correction quaternions"),
+                Arguments.of("eval: a corrected dataset for an endpoint net", ExitCodes.BAD_INPUT,
+                        new Object[] {"eval", endpoint.net(), "--data", correctedCsv, "--out", out},
+                        "its targets are corrected quaternions, but the net outputs endpoint quaternions"),
                 Arguments.of("eval: negative threshold", ExitCodes.USAGE,
                         new Object[] {"eval", net, "--data", csv, "--threshold", "-1"}, "--threshold must be in [0, 180]"),
                 Arguments.of("eval: threshold not a number", ExitCodes.USAGE,

@@ -98,6 +98,24 @@ class SetupViewModelTest {
     }
 
     @Test
+    void theEndpointTargetIsOfferedAndRefusedOnTheCanonicalHemisphereAsTheCliRefusesIt() {
+        SetupViewModel m = new SetupViewModel();
+        m.targetProperty().set(TargetKind.ENDPOINT);
+        assertThat(m.errors()).isEmpty();
+        assertThat(m.config().orElseThrow().dataset().target()).isEqualTo(TargetKind.ENDPOINT);
+
+        m.dataset().targetHemisphereProperty().set(TargetHemisphere.CANONICAL);
+        ObjectNode root = ConfigWriter.toJson(SetupViewModel.DEFAULT);
+        ((ObjectNode) root.get("dataset")).put("target", "endpoint").put("targetHemisphere", "canonical");
+        assertThat(m.errors()).containsOnlyKeys("dataset.targetHemisphere");
+        assertThat(m.errors().get("dataset.targetHemisphere")).isEqualTo(messageOf(root.toString()))
+                .contains("dataset.target \"endpoint\"");
+        assertThat(m.validProperty().get()).isFalse();
+        m.dataset().targetHemisphereProperty().set(TargetHemisphere.INPUT);
+        assertThat(m.validProperty().get()).isTrue();
+    }
+
+    @Test
     void reportsAnErrorInEverySectionAtOnce() {
         SetupViewModel m = new SetupViewModel();
         m.coneRadiusDegProperty().set(200);
