@@ -28,6 +28,10 @@ import org.evojoint.quaternion.Vec3;
  * design, and the output is applied by the same code ({@link Metrics#networkCorrected}), so a row corrected in a
  * batch equals the same orientation corrected alone, bit for bit.
  *
+ * <p>An {@code endpoint} net's output is a limb direction: its correction is the shortest-arc rotation from the
+ * network input's endpoint to it ({@link Metrics#endpointCorrection}), so it needs the limb axis, and the batch path
+ * applies it row by row, as it does every target but {@code correction} without a dead zone.
+ *
  * <p>The corrected orientation is returned on the net's target hemisphere ({@link NetFile#targetHemisphere()}):
  * for a net trained on the canonical sheet it is negated when its {@code w} is negative (the rotation is the same),
  * so that it is the quaternion the net was trained to point at; otherwise it is as the output gives it.

@@ -11,10 +11,12 @@ package org.evojoint.metrics;
  * @param meanAngularDeg    mean geodesic angle in degrees between ideal and network-corrected orientations
  * @param maxAngularDeg     its maximum
  * @param meanPythagoreanRaw mean endpoint distance with the output applied unnormalised (its length scales the
- *                          limb by {@code |output|^2})
+ *                          limb by {@code |output|^2}; for target {@code endpoint} the output's {@code (x, y, z)}
+ *                          is the endpoint)
  * @param maxPythagoreanRaw its maximum
  * @param meanDistance4d    mean 4-D distance {@code min(|o - t|, |o + t|)} between the unit output {@code o} and
- *                          the target {@code t} (the paper's Fig. 5)
+ *                          the target {@code t} (the paper's Fig. 5); for target {@code endpoint} the plain
+ *                          {@code |(0, b^) - (0, b)|}, a direction having no second quaternion
  * @param maxDistance4d     its maximum
  * @param meanDistance4dRaw the same for the output as it is
  * @param maxDistance4dRaw  its maximum

@@ -44,13 +44,13 @@ public final class KeyHelp {
         entry("dataset.hemisphere", new Help("\"as-sampled\", \"canonical\", \"both\"", "\"as-sampled\"",
                 "input sign: as drawn (with paper: the paper's AMB), w ≥ 0 (with paper: non-AMB), random sign"
                         + " (evojoint's own experiment)")),
-        entry("dataset.target", new Help("\"correction\", \"corrected\"", "\"correction\"",
-                "what the network outputs: k, or k q")),
+        entry("dataset.target", new Help("\"correction\", \"corrected\", \"endpoint\"", "\"correction\"",
+                "what the network outputs: k, k q, or the nearest valid limb direction b as (0, b) (datasets.md)")),
         entry("dataset.targetHemisphere", new Help("\"input\", \"canonical\"", "\"input\"",
                 "which of the two quaternions q', -q' of the corrected orientation the target stands for: the one"
                         + " on the input's side (k, or k q), or the one with w ≥ 0 whatever the input's side (the"
                         + " paper's one-sheet fix, paper-datasets.md); written to configurations and nets only when"
-                        + " canonical (datasets.md)")),
+                        + " canonical; only input with target endpoint (datasets.md)")),
         entry("dataset.invalidShare", new Help("number in [0, 1] or null", "null",
                 "when set, the exact share of invalid patterns in every split")),
         entry("dataset.boundaryShare", new Help("number in [0, 1] or null", "null",
