@@ -50,6 +50,23 @@ class CliEndpointTargetTest {
         assertThat(printed.get("meanAngularDeg").asDouble()).isEqualTo(test.get("meanAngularDeg").asDouble());
         assertThat(printed.get("sse").asDouble()).isEqualTo(test.get("sse").asDouble());
         assertThat(printed.get("patterns").asInt()).isEqualTo(40);
+
+        // the valid-pose tools work on it unchanged: the boundary jump, and a calibrated dead zone (version 5 still)
+        Path zoned = tmp.resolve("zoned.json");
+        CliRun jump = CliRun.of("eval", dir.resolve(EvolutionRun.BEST_NET), "--data", dir.resolve(EvolutionRun.DATASET),
+                "--json", "--boundary-jump", "--jump-pairs", "50");
+        CliRun calibrate = CliRun.of("calibrate", dir.resolve(EvolutionRun.BEST_NET), "--data",
+                dir.resolve(EvolutionRun.DATASET), "--out", zoned);
+        assertThat(jump.exitCode()).as(jump.err()).isZero();
+        assertThat(Json.parse(jump.out()).get("boundaryJump").get("maxNetDeg").asDouble()).isFinite().isPositive();
+        assertThat(calibrate.exitCode()).as(calibrate.err()).isZero();
+        assertThat(Json.readTree(zoned).get("version").asInt()).isEqualTo(5);
+        assertThat(NetFile.read(zoned).deadZone().active()).isTrue();
+        CliRun zonedEval = CliRun.of("eval", zoned, "--data", dir.resolve(EvolutionRun.DATASET), "--json");
+        assertThat(zonedEval.exitCode()).as(zonedEval.err()).isZero();
+        // the zone starts at the 99.5th percentile of the validation split's valid turns: they are left alone
+        assertThat(Json.parse(zonedEval.out()).get("validation").get("validTurns").get("shareBelow025Deg").asDouble())
+                .isGreaterThanOrEqualTo(0.99);
     }
 
     @Test

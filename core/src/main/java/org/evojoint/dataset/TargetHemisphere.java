@@ -25,7 +25,8 @@ import org.evojoint.io.Labeled;
  *       fix.</li>
  * </ul>
  * For inputs on the side {@code w > 0} whose corrected orientation has {@code w > 0} too, both give the same
- * target.
+ * target. Target {@code endpoint} is a direction, not a quaternion: it is always {@link #INPUT}, and
+ * {@link DatasetSpec} and the net file refuse it with {@link #CANONICAL}.
  */
 public enum TargetHemisphere implements Labeled {
     /** The corrected orientation on the input's side of the hypersphere (the default, as before the key). */
