@@ -2,7 +2,8 @@
 # Regenerates docs/results.md from the committed study outputs in results/, and, with --run, the outputs too.
 #
 #   scripts/results.sh            report on results/<study>/ and rebuild docs/results.md (a minute or two)
-#   scripts/results.sh --run      first run (or resume) every study sweep of samples/sweeps/ into runs/study/,
+#   scripts/results.sh --run      first run (or resume) every study sweep of samples/sweeps/ into runs/study/
+#                                 (breadth-first: repeat 1 of every combination, then repeat 2, ...),
 #                                 then copy each sweep's results into results/<study>/ (hours: docs/results.md
 #                                 says how many)
 #
@@ -17,7 +18,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
-studies="${STUDIES:-table3-regular table3-irregular alignment radius}"
+studies="${STUDIES:-table3-regular table3-irregular alignment radius family ablation}"
 run=false
 if [ "${1:-}" = "--run" ]; then run=true; shift; fi
 if [ $# -gt 0 ]; then echo "usage: scripts/results.sh [--run]" >&2; exit 2; fi
@@ -30,16 +31,16 @@ if $run; then
       command -v parallel >/dev/null || { echo "results: SHARDS needs GNU parallel" >&2; exit 1; }
       ./evojoint --version >/dev/null   # build once before the shards start
       seq 1 "$SHARDS" | parallel --will-cite --halt now,fail=1 ./evojoint sweep "samples/sweeps/$s.json" \
-        --out "$out" --shard "{}/$SHARDS" --threads 1 --quiet
+        --out "$out" --shard "{}/$SHARDS" --threads 1 --breadth-first --quiet
     else
-      ./evojoint sweep "samples/sweeps/$s.json" --out "$out" ${THREADS:+--threads "$THREADS"} --quiet
+      ./evojoint sweep "samples/sweeps/$s.json" --out "$out" ${THREADS:+--threads "$THREADS"} --breadth-first --quiet
     fi
     scripts/results-export.sh "$out" "results/$s"
   done
 fi
 
 # Fig. 5 (error against position) for Table III's two rows only: the other studies' first combinations add nothing
-declare -A FIG5=([alignment]="--fig5-cells 0" [radius]="--fig5-cells 0")
+declare -A FIG5=([alignment]="--fig5-cells 0" [radius]="--fig5-cells 0" [family]="--fig5-cells 0" [ablation]="--fig5-cells 0")
 for s in $studies; do
   [ -f "results/$s/cells.json" ] || { echo "results: results/$s holds no study (run scripts/results.sh --run)" >&2; exit 1; }
   ./evojoint report "results/$s" --out "results/$s/report" --formats png ${FIG5[$s]:-} >/dev/null

@@ -54,7 +54,7 @@ class ValidPoseReportTest {
     }
 
     /** One run as computed here: share below 0.25 degree and invalid error, without and with the zone. */
-    record ByHand(String joint, double shareWithout, double shareWith, double invalidWithout, double invalidWith,
+    record ByHand(String joint, int validTest, double shareWithout, double shareWith, double invalidWithout, double invalidWith,
                   double jumpNet, double jumpExact, DeadZone zone) {
     }
 
@@ -71,7 +71,8 @@ class ValidPoseReportTest {
         double[] with = figures(new NetworkCorrector(zoned), config.joint(), data.test());
         BoundaryJump jump = BoundaryJump.measure(new NetworkCorrector(zoned), BoundaryJump.DEFAULT_DRAWS,
                 BoundaryJump.DEFAULT_DELTA_DEG, 1);
-        return new ByHand(cell.path("labels").path("joint").asText(), without[0], with[0], without[1], with[1],
+        int validTest = data.test().size() - data.test().invalidCount();
+        return new ByHand(cell.path("labels").path("joint").asText(), validTest, without[0], with[0], without[1], with[1],
                 jump.maxNetDeg(), jump.maxExactDeg(), zone);
     }
 
@@ -117,6 +118,8 @@ class ValidPoseReportTest {
             List<ByHand> mine = runs.stream().filter(r -> r.joint().equals(joint)).toList();
             assertThat(ReportBuilderTest.text(t, j, "joint")).isEqualTo(joint);
             assertThat(ReportBuilderTest.number(t, j, "runs")).isEqualTo(mine.size());
+            assertThat(ReportBuilderTest.number(t, j, "valid test patterns")).isEqualTo(mine.stream()
+                    .mapToInt(ByHand::validTest).sum());
             check(t, j, "valid < 0.25 deg, no zone (%) mean", 100 * mean(mine, ByHand::shareWithout));
             check(t, j, "valid < 0.25 deg, zone (%) mean", 100 * mean(mine, ByHand::shareWith));
             check(t, j, "valid < 0.25 deg, zone (%) min", 100 * mine.stream().mapToDouble(ByHand::shareWith).min()

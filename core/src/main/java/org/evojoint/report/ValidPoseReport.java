@@ -55,7 +55,8 @@ final class ValidPoseReport {
             }
         }
         List<String> cols = new ArrayList<>(f.columns());
-        cols.addAll(List.of(f.name(), "kind", "runs", "runs with >= 99 % below 0.25 deg, zone"));
+        cols.addAll(List.of(f.name(), "kind", "runs", "valid test patterns", "valid validation patterns",
+                "runs with >= 99 % below 0.25 deg, zone"));
         for (Column c : COLUMNS) {
             cols.add(c.name() + " mean");
             cols.add(c.name() + (c == COLUMNS.get(1) ? " min" : " max"));
@@ -81,7 +82,9 @@ final class ValidPoseReport {
                 + " as `\"deadZone\": {}` would (" + calibrated + " runs)";
         return new Table("valid-poses", "Valid poses: the dead zone on the family", "Test split, best network of each"
                 + " complete run, without a dead zone and with one (docs/valid-poses.md); the zone is " + zones + "."
-                + " A joint's row: the mean over its runs and the min (share) or max (the others) over them; a group's"
+                + " `valid test patterns` and `valid validation patterns` are summed over the row's runs: what the shares and"
+                + " the zones rest on (few for a small cone, whose valid region the sampler rarely hits). A joint's row:"
+                + " the mean over its runs and the min (share) or max (the others) over them; a group's"
                 + " row: the mean over its joints of their means, and the min or max over all its runs. Issue 9's aim:"
                 + " at least " + Math.round(100 * AIM_SHARE) + " % of valid orientations turned by less than "
                 + ValidTurns.SMALL_DEG + " degree, the invalid patterns' endpoint error not worse (a change of 0 % or"
@@ -99,6 +102,8 @@ final class ValidPoseReport {
         r.add(Table.text(joint));
         r.add(Table.text(kind));
         r.add(Table.number(runs.size()));
+        r.add(Table.number(runs.stream().mapToInt(x -> poses.get(x.id()).validTest()).sum()));
+        r.add(Table.number(runs.stream().mapToInt(x -> poses.get(x.id()).validCalibration()).sum()));
         r.add(Table.number(runs.stream().filter(x -> poses.get(x.id()).shareWith() >= AIM_SHARE).count()));
         for (Column col : COLUMNS) {
             double scale = col.percent() ? 100 : 1;

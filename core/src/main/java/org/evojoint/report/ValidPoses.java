@@ -21,6 +21,8 @@ import org.evojoint.netfile.NetFile;
  * {@code "deadZone": {}} would calibrate it during the run ({@link DeadZoneSpec#DEFAULT} on the validation split),
  * so that a sweep run without zones shows what they would do. Immutable.
  *
+ * @param validTest       the test split's valid patterns, which the shares are of
+ * @param validCalibration the validation split's valid patterns, which a zone calibrated here is of
  * @param zoneCalibrated  whether the zone was calibrated here (the net had none)
  * @param zone            the zone ({@link DeadZone#NONE} when the validation split has no valid pattern to
  *                        calibrate one on)
@@ -34,7 +36,7 @@ import org.evojoint.netfile.NetFile;
  *                        with the zone ({@link BoundaryJump}, its default draws, distance and seed 1)
  * @param jumpExactDeg    the same for the exact correction
  */
-public record ValidPoses(boolean zoneCalibrated, DeadZone zone, double shareWithout, double shareWith,
+public record ValidPoses(int validTest, int validCalibration, boolean zoneCalibrated, DeadZone zone, double shareWithout, double shareWith,
                          double invalidWithout, double invalidWith, double jumpNetDeg, double jumpExactDeg) {
 
     /** The seed of the boundary-jump directions: fixed, so that every run is measured on the same pairs. */
@@ -62,7 +64,9 @@ public record ValidPoses(boolean zoneCalibrated, DeadZone zone, double shareWith
         double[][] out = raw.network().forward(fed, test.size());
         BoundaryJump jump = BoundaryJump.measure(new NetworkCorrector(raw.withDeadZone(zone)),
                 BoundaryJump.DEFAULT_DRAWS, BoundaryJump.DEFAULT_DELTA_DEG, JUMP_SEED);
-        return new ValidPoses(calibrate, zone, share(raw, test, out, DeadZone.NONE), share(raw, test, out, zone),
+        int validTest = test.size() - test.invalidCount();
+        int validCalibration = data.validation().size() - data.validation().invalidCount();
+        return new ValidPoses(validTest, validCalibration, calibrate, zone, share(raw, test, out, DeadZone.NONE), share(raw, test, out, zone),
                 invalid(raw, test, out, DeadZone.NONE), invalid(raw, test, out, zone), jump.maxNetDeg(),
                 jump.maxExactDeg());
     }
