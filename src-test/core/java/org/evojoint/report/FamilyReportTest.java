@@ -70,7 +70,7 @@ class FamilyReportTest {
 
     /** A cell as read by hand: its labels, repeat, dataset seed, constraint type and test figures. */
     record Cell(String id, Map<String, String> labels, int repeat, long datasetSeed, String type, double endpoint,
-                double distance, double mse, double hidden, double links, double accuracy) {
+                double distance, double mse, double hidden, double links, double accuracy, double trainEndpoint) {
         double get(String measure) {
             return switch (measure) {
                 case "endpoint error" -> endpoint;
@@ -79,6 +79,7 @@ class FamilyReportTest {
                 case "hidden nodes" -> hidden;
                 case "links" -> links;
                 case "validity accuracy" -> accuracy;
+                case "train endpoint error" -> trainEndpoint;
                 default -> throw new IllegalArgumentException(measure);
             };
         }
@@ -95,7 +96,8 @@ class FamilyReportTest {
                     Json.readTree(dir.resolve("config.json")).path("constraint").path("type").asText(),
                     test.path("meanPythagorean").asDouble(), test.path("meanDistance4d").asDouble(),
                     test.path("mse").asDouble(), s.path("network").path("hidden").asDouble(),
-                    s.path("network").path("links").asDouble(), test.path("confusion").path("accuracy").asDouble()));
+                    s.path("network").path("links").asDouble(), test.path("confusion").path("accuracy").asDouble(),
+                    s.path("metrics").path("train").path("meanPythagorean").asDouble()));
         }
         return out;
     }
@@ -184,7 +186,7 @@ class FamilyReportTest {
             assertThat(ReportBuilderTest.text(t, j, "kind")).isEqualTo(runs.get(0).type());
             assertThat(ReportBuilderTest.number(t, j, "runs")).isEqualTo(2);
             for (String m : List.of("test MSE", "hidden nodes", "links", "endpoint error", "4-D distance",
-                    "validity accuracy")) {
+                    "validity accuracy", "train endpoint error")) {
                 List<Double> v = values(runs, m);
                 assertThat(ReportBuilderTest.number(t, j, m + " mean")).as(m).isCloseTo(mean(v), within(1e-15));
                 assertThat(ReportBuilderTest.number(t, j, m + " sd")).as(m).isCloseTo(sd(v), within(1e-15));
@@ -206,7 +208,7 @@ class FamilyReportTest {
             assertThat(ReportBuilderTest.text(t, r, "joint")).isEqualTo("mean over " + joints.size()
                     + (joints.size() == 1 ? " joint" : " joints"));
             assertThat(ReportBuilderTest.number(t, r, "runs")).isEqualTo(2 * joints.size());
-            for (String m : List.of("endpoint error", "test MSE", "links")) {
+            for (String m : List.of("endpoint error", "test MSE", "links", "train endpoint error")) {
                 List<Double> means = joints.stream().map(j -> mean(values(of(cells, j, null), m))).toList();
                 List<Double> all = joints.stream().flatMap(j -> values(of(cells, j, null), m).stream()).toList();
                 assertThat(ReportBuilderTest.number(t, r, m + " mean")).as(kind + " " + m)
@@ -225,6 +227,7 @@ class FamilyReportTest {
         assertThat(ReportBuilderTest.text(t, regular, "endpoint error mean")).isEqualTo("0.0197");
         assertThat(ReportBuilderTest.text(t, regular, "test MSE min")).isEqualTo("4.79E-05");
         assertThat(ReportBuilderTest.text(t, regular, "links mean")).isEqualTo(PaperValues.NOT_GIVEN);
+        assertThat(ReportBuilderTest.text(t, regular, "train endpoint error mean")).isEqualTo(PaperValues.NOT_GIVEN);
         assertThat(ReportBuilderTest.text(t, row(t, "source", "paper, Table III irregular"), "endpoint error mean"))
                 .isEqualTo("0.0430");
         assertThat(ReportBuilderTest.text(t, row(t, "source", "issue 9 target", "kind", "cones"),

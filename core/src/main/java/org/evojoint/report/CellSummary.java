@@ -21,16 +21,20 @@ import org.evojoint.io.InputFileException;
  * @param testEndpointRaw    the endpoint error with the output as it is
  * @param testDistance4dRaw  the 4-D distance with the output as it is
  * @param testAccuracy       the test split's validity accuracy
+ * @param trainEndpoint      the training split's mean endpoint error, output normalised: beside the test split's,
+ *                           whether a network is limited by what it fits or by how it generalises
  * @param evolutionSeed      the seed recorded
  * @param datasetSeed        the dataset seed recorded
  */
 public record CellSummary(int generations, int hidden, int links, int epochs, int epochBudget, double testMse,
                           double testEndpoint, double testDistance4d, double testEndpointRaw,
-                          double testDistance4dRaw, double testAccuracy, long evolutionSeed, long datasetSeed) {
+                          double testDistance4dRaw, double testAccuracy, double trainEndpoint, long evolutionSeed,
+                          long datasetSeed) {
 
     /** Reads the figures from the parsed {@code summary.json} of {@code file}; a missing figure is refused. */
     static CellSummary of(JsonNode s, Path file) {
         JsonNode net = s.path("network"), test = s.path("metrics").path("test");
+        JsonNode train = s.path("metrics").path("train");
         return new CellSummary(integer(s, "generations", file), integer(net, "network.hidden", file),
                 integer(net, "network.links", file), integer(net, "network.epochs", file),
                 integer(net, "network.epochBudget", file), number(test, "metrics.test.mse", file),
@@ -38,6 +42,7 @@ public record CellSummary(int generations, int hidden, int links, int epochs, in
                 number(test, "metrics.test.meanPythagoreanRaw", file),
                 number(test, "metrics.test.meanDistance4dRaw", file),
                 number(test.path("confusion"), "metrics.test.confusion.accuracy", file),
+                number(train, "metrics.train.meanPythagorean", file),
                 longValue(s, "evolutionSeed", file), longValue(s, "datasetSeed", file));
     }
 

@@ -36,6 +36,7 @@ record FamilyCells(int entry, String name, List<String> labels, List<String> col
         static final Measure HIDDEN = new Measure("hidden nodes", CellSummary::hidden);
         static final Measure LINKS = new Measure("links", CellSummary::links);
         static final Measure ENDPOINT = new Measure("endpoint error", CellSummary::testEndpoint);
+        static final Measure TRAIN_ENDPOINT = new Measure("train endpoint error", CellSummary::trainEndpoint);
         static final Measure DISTANCE = new Measure("4-D distance", CellSummary::testDistance4d);
         static final Measure ACCURACY = new Measure("validity accuracy", CellSummary::testAccuracy);
     }

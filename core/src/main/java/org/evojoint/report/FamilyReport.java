@@ -26,7 +26,7 @@ final class FamilyReport {
 
     /** The table's figures, in column order. */
     static final List<Measure> MEASURES = List.of(Measure.MSE, Measure.HIDDEN, Measure.LINKS, Measure.ENDPOINT,
-            Measure.DISTANCE, Measure.ACCURACY);
+            Measure.TRAIN_ENDPOINT, Measure.DISTANCE, Measure.ACCURACY);
 
     private FamilyReport() {
     }
@@ -98,8 +98,8 @@ final class FamilyReport {
             rows.add(paper);
             rows.add(target);
         }
-        return new Table("family", "The family: per joint and over the joints", "Test split, best network of each"
-                + " complete run; endpoint error and 4-D distance for the normalised output (docs/datasets.md#metrics)."
+        return new Table("family", "The family: per joint and over the joints", "Test split (and, for `train endpoint"
+                + " error`, the training split), best network of each complete run; endpoint error and 4-D distance for the normalised output (docs/datasets.md#metrics)."
                 + " A joint's row (`" + f.name() + "`, " + ReportBuilder.repeats(counts) + " each): mean, sample"
                 + " standard deviation (`sd`), min and max over its repeats. A group's row (`mean over N joints`:"
                 + " the cones, the polygons, all; the kind read from each cell's constraint): `mean` is the mean"
