@@ -40,7 +40,7 @@ if $run; then
 fi
 
 # Fig. 5 (error against position) for Table III's two rows only: the other studies' first combinations add nothing
-declare -A FIG5=([alignment]="--fig5-cells 0" [radius]="--fig5-cells 0" [family]="--fig5-cells 0" [ablation]="--fig5-cells 0")
+declare -A FIG5=([alignment]="--fig5-cells 0" [radius]="--fig5-cells 0" [family]="--fig5-cells 3" [ablation]="--fig5-cells 0")
 for s in $studies; do
   [ -f "results/$s/cells.json" ] || { echo "results: results/$s holds no study (run scripts/results.sh --run)" >&2; exit 1; }
   ./evojoint report "results/$s" --out "results/$s/report" --formats png ${FIG5[$s]:-} >/dev/null
