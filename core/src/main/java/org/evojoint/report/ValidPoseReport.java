@@ -26,13 +26,19 @@ final class ValidPoseReport {
     private ValidPoseReport() {
     }
 
-    /** A figure of a run's {@link ValidPoses} and its column name. */
-    private record Column(String name, ToDoubleFunction<ValidPoses> of, boolean percent) {
+    /**
+     * A figure of a run's {@link ValidPoses}, its column name, whether it is shown in percent, and whether its worst
+     * run is the smallest (the share left alone) rather than the largest (errors, zones, jumps).
+     */
+    private record Column(String name, ToDoubleFunction<ValidPoses> of, boolean percent, boolean worstIsMin) {
+        Column(String name, ToDoubleFunction<ValidPoses> of, boolean percent) {
+            this(name, of, percent, false);
+        }
     }
 
     private static final List<Column> COLUMNS = List.of(
             new Column("valid < 0.25 deg, no zone (%)", ValidPoses::shareWithout, true),
-            new Column("valid < 0.25 deg, zone (%)", ValidPoses::shareWith, true),
+            new Column("valid < 0.25 deg, zone (%)", ValidPoses::shareWith, true, true),
             new Column("invalid endpoint error, no zone", ValidPoses::invalidWithout, false),
             new Column("invalid endpoint error, zone", ValidPoses::invalidWith, false),
             new Column("invalid error change, zone (%)", ValidPoses::invalidChange, true),
@@ -59,7 +65,7 @@ final class ValidPoseReport {
                 "runs with >= 99 % below 0.25 deg, zone"));
         for (Column c : COLUMNS) {
             cols.add(c.name() + " mean");
-            cols.add(c.name() + (c == COLUMNS.get(1) ? " min" : " max"));
+            cols.add(c.name() + (c.worstIsMin() ? " min" : " max"));
         }
         List<List<Table.Cell>> rows = new ArrayList<>();
         for (Choice c : f.choices()) {
@@ -112,7 +118,7 @@ final class ValidPoseReport {
                     .mapToDouble(x -> col.of().applyAsDouble(poses.get(x.id()))).toArray())).toArray());
             double[] all = runs.stream().mapToDouble(x -> col.of().applyAsDouble(poses.get(x.id())))
                     .filter(v -> !Double.isNaN(v)).toArray();
-            double extreme = all.length == 0 ? Double.NaN : col == COLUMNS.get(1) ? Stats.of(all).min()
+            double extreme = all.length == 0 ? Double.NaN : col.worstIsMin() ? Stats.of(all).min()
                     : Stats.of(all).max();
             r.add(Table.number(scale * mean, 4));
             r.add(Table.number(scale * extreme, 4));
