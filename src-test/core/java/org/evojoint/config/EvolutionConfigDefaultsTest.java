@@ -10,13 +10,16 @@ import org.evojoint.training.StopMeasure;
 import org.evojoint.training.WeightInit;
 import org.junit.jupiter.api.Test;
 
-/** The evolution and training sections default to the paper's Table I and the RPROP literature. */
+/**
+ * The evolution and training sections default to the paper's Table I and the RPROP literature, except where
+ * evojoint's profile departs from them (inheritance); the paper profile is Table I.
+ */
 class EvolutionConfigDefaultsTest {
 
     private static final RunConfig MINIMAL = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}");
 
     @Test
-    void evolutionDefaultsAreTableOne() {
+    void evolutionDefaultsAreTableOneWithLamarckianInheritance() {
         EvolutionConfig e = MINIMAL.evolution();
 
         assertThat(e.maxHidden()).isEqualTo(20);
@@ -33,16 +36,28 @@ class EvolutionConfigDefaultsTest {
         assertThat(e.outputActivation()).isEqualTo(Activation.IDENTITY);
         assertThat(e.connectivity()).isEqualTo(Connectivity.GMLP);
         assertThat(e.hiddenLayers()).as("undivided: every hidden node may feed every later one").isZero();
-        // binary tournament, two-point crossover, bit flips, no elitism (as in the paper)
+        // binary tournament, two-point crossover, bit flips (as in the paper); evojoint's Lamarckian inheritance
+        // with one elite (issue 9's ablations, docs/family.md)
         assertThat(e.tournamentSize()).isEqualTo(2);
         assertThat(e.winProbability()).isEqualTo(1.0);
-        assertThat(e.elitism()).isZero();
-        assertThat(e.lamarckian()).isFalse();
+        assertThat(e.elitism()).isEqualTo(1);
+        assertThat(e.lamarckian()).isTrue();
         assertThat(e.mutationRate()).as("1 / genome length").isEmpty();
         assertThat(e.activations()).containsExactly(Activation.LOGISTIC, Activation.TANH, Activation.IDENTITY);
         assertThat(e.minEpochs()).isEqualTo(1);
         assertThat(e.epochBits()).isEqualTo(9);
         assertThat(e).isEqualTo(EvolutionConfig.DEFAULT);
+    }
+
+    @Test
+    void thePaperProfileIsTableOneWithDarwinianInheritanceAndNoElitism() {
+        EvolutionConfig e = ConfigReader.parse("{\"profile\": \"paper\", \"constraint\": {\"type\": \"cone\","
+                + " \"radiusDeg\": 30}}").evolution();
+
+        assertThat(e).isEqualTo(EvolutionConfig.TABLE_I);
+        assertThat(e.elitism()).isZero();
+        assertThat(e.lamarckian()).isFalse();
+        assertThat(e.toBuilder().elitism(1).lamarckian(true).build()).isEqualTo(EvolutionConfig.DEFAULT);
     }
 
     @Test

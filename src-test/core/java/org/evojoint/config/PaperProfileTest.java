@@ -30,7 +30,9 @@ class PaperProfileTest {
         assertThat(p.training().maxEpochs()).isEqualTo(500);
         // Table I, and the GMLP of the paper's title: every forward link possible, hidden nodes undivided
         EvolutionConfig e = p.evolution();
-        assertThat(e).isEqualTo(EvolutionConfig.DEFAULT);
+        assertThat(e).isEqualTo(EvolutionConfig.TABLE_I);
+        assertThat(e.lamarckian()).isFalse();
+        assertThat(e.elitism()).isZero();
         assertThat(e.generations()).isEqualTo(50);
         assertThat(e.population()).isEqualTo(20);
         assertThat(e.maxHidden()).isEqualTo(20);

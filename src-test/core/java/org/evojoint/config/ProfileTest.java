@@ -14,7 +14,7 @@ class ProfileTest {
     private static final String CONE = "\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20}";
 
     @Test
-    void thePaperProfileFeedsQuaternionsAndStopsOnTheSsePerPatternAndChangesNothingElse() {
+    void thePaperProfileFeedsQuaternionsStopsOnTheSsePerPatternIsDarwinianAndChangesNothingElse() {
         RunConfig evojoint = ConfigReader.parse("{" + CONE + "}");
         RunConfig paper = ConfigReader.parse("{\"profile\": \"paper\", " + CONE + "}");
         assertThat(ConfigReader.parse("{\"profile\": \"evojoint\", " + CONE + "}")).isEqualTo(evojoint);
@@ -22,8 +22,13 @@ class ProfileTest {
         assertThat(evojoint.training().stopMeasure()).isEqualTo(StopMeasure.SSE);
         assertThat(paper.dataset().inputMode()).isEqualTo(InputMode.QUATERNION);
         assertThat(paper.training().stopMeasure()).isEqualTo(StopMeasure.SSE_PER_PATTERN);
+        assertThat(evojoint.evolution().lamarckian()).isTrue();
+        assertThat(evojoint.evolution().elitism()).isEqualTo(1);
+        assertThat(paper.evolution().lamarckian()).isFalse();
+        assertThat(paper.evolution().elitism()).isZero();
         RunConfig back = paper.toBuilder().dataset(d -> d.inputMode(InputMode.SWING))
-                .training(t -> t.stopMeasure(StopMeasure.SSE)).build();
+                .training(t -> t.stopMeasure(StopMeasure.SSE))
+                .evolution(e -> e.lamarckian(true).elitism(1)).build();
         assertThat(back).isEqualTo(evojoint);
     }
 

@@ -155,7 +155,7 @@ class GeneticAlgorithmTest {
 
     @Test
     void lamarckianModeChangesOffspringButNotTheInitialPopulation() throws Exception {
-        EvolutionState plain = run(TinyRuns.config(13, "\"generations\": 3"), three, EvolutionListener.NONE);
+        EvolutionState plain = run(TinyRuns.config(13, "\"generations\": 3, \"lamarckian\": false"), three, EvolutionListener.NONE);
         EvolutionState lamarck = run(TinyRuns.config(13, "\"generations\": 3, \"lamarckian\": true"), three,
                 EvolutionListener.NONE);
 
@@ -171,8 +171,8 @@ class GeneticAlgorithmTest {
     @Test
     void lamarckianChildrenOfUnchangedParentsContinueTheirParentsTraining() throws Exception {
         // no crossover, no mutation: every child is a copy of its first parent and must start from its weights
-        RunConfig c = TinyRuns.config(17, "\"generations\": 2, \"lamarckian\": true, \"crossoverRate\": 0,"
-                + " \"mutationRate\": 0, \"initialDensity\": 0.8");
+        RunConfig c = TinyRuns.config(17, "\"generations\": 2, \"lamarckian\": true, \"elitism\": 0,"
+                + " \"crossoverRate\": 0, \"mutationRate\": 0, \"initialDensity\": 0.8");
         EvolutionProblem p = TinyRuns.problem(c);
 
         GeneticAlgorithm ga = new GeneticAlgorithm(p, c.evolution());

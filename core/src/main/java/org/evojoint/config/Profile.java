@@ -16,8 +16,9 @@ public enum Profile implements Labeled {
     /** evojoint's defaults (docs/configuration.md, docs/evolution.md). */
     EVOJOINT("evojoint"),
     /**
-     * The paper's protocol as evojoint reads it, the faithful profile of docs/results.md: Table I's settings, the
-     * orientation fed as a quaternion, and Table I's stopping error on the SSE per pattern (SNNS's MSE).
+     * The paper's protocol as evojoint reads it, the faithful profile of docs/results.md: Table I's settings,
+     * Darwinian inheritance without elitism, the orientation fed as a quaternion, and Table I's stopping error on
+     * the SSE per pattern (SNNS's MSE).
      */
     PAPER("paper");
 
@@ -40,7 +41,7 @@ public enum Profile implements Labeled {
 
     /** The default {@code evolution} section. */
     public EvolutionConfig evolution() {
-        return EvolutionConfig.DEFAULT;
+        return this == PAPER ? EvolutionConfig.TABLE_I : EvolutionConfig.DEFAULT;
     }
 
     /** The default {@code training} section. */
