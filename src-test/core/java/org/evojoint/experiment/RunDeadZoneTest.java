@@ -24,9 +24,10 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * {@code training.deadZone} in runs: {@code train} and {@code evolve} write nets whose zone is the calibration of
- * their network on the validation split's valid patterns (recomputed here through the correction path), report the
- * metrics of the net with its zone, and refuse a validation split without valid patterns before training; without
- * the key nothing changes.
+ * their network on the valid patterns drawn for it ({@code validPatterns}, by default) or on the validation split's
+ * ({@code validPatterns} 0), recomputed here through the correction path; they report the metrics of the net with
+ * its zone, and with {@code validPatterns} 0 refuse a validation split without valid patterns before training;
+ * without the key nothing changes.
  */
 class RunDeadZoneTest {
 
@@ -42,7 +43,7 @@ class RunDeadZoneTest {
         return ConfigReader.parse(String.format(BASE, share, zone));
     }
 
-    /** The zone calibrated on the valid validation patterns' turns as the corrector reports them. */
+    /** The zone calibrated on the turns of the valid patterns of {@code validation} as the corrector reports them. */
     private static DeadZone expected(NetFile plain, PatternSet validation, double percentile, double ratio) {
         int n = validation.size();
         CorrectionComparison[] c = new CorrectionComparison[n];
@@ -59,8 +60,8 @@ class RunDeadZoneTest {
     }
 
     @Test
-    void trainCalibratesTheZoneOnTheValidationSplit() throws Exception {
-        RunConfig config = config("0.5", ", \"deadZone\": {\"percentile\": 99, \"ratio\": 3}");
+    void trainCalibratesTheZoneOnTheValidationSplitWithValidPatterns0() throws Exception {
+        RunConfig config = config("0.5", ", \"deadZone\": {\"percentile\": 99, \"ratio\": 3, \"validPatterns\": 0}");
         Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
 
         TrainingSummary summary = TrainingRun.run(config, data, null, 4, dir, false);
@@ -76,7 +77,7 @@ class RunDeadZoneTest {
     }
 
     @Test
-    void evolveCalibratesItsBestNetwork() throws Exception {
+    void evolveCalibratesItsBestNetworkOnTheSampleDrawnForIt() throws Exception {
         RunConfig config = config("0.5", ", \"deadZone\": {}");
         EvolutionResult result;
         try (EvolutionRun run = EvolutionRun.create(config, dir, false)) {
@@ -84,10 +85,14 @@ class RunDeadZoneTest {
         }
         NetFile net = NetFile.read(dir.resolve(EvolutionRun.BEST_NET));
         Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
-        assertSameZone(net.deadZone(), expected(net.withDeadZone(DeadZone.NONE), data.validation(), 99.5, 2));
+        PatternSet sample = DeadZoneCalibration.validSample(config.joint(), config.dataset(), 2000);
+        NetFile plain = net.withDeadZone(DeadZone.NONE);
+        assertSameZone(net.deadZone(), expected(plain, sample, 99.5, 2));
+        assertThat(net.deadZone()).isNotEqualTo(DeadZoneCalibration.of(plain, data.validation(), 99.5, 2));
         assertThat(Files.readString(dir.resolve(EvolutionRun.BEST_NET))).contains("\"version\" : 4");
-        assertThat(result.metrics().get(Split.VALIDATION).confusion().falsePositive())
-                .isLessThanOrEqualTo(1); // the zone leaves 99.5 % of the valid patterns alone
+        assertThat(Files.readString(dir.resolve(EvolutionRun.CONFIG))).contains("\"validPatterns\" : 2000");
+        // the zone leaves about 99.5 % of the valid patterns alone: about 0.5 of the split's 100 turned by more
+        assertThat(result.metrics().get(Split.VALIDATION).confusion().falsePositive()).isLessThanOrEqualTo(3);
     }
 
     @Test
@@ -102,8 +107,8 @@ class RunDeadZoneTest {
     }
 
     @Test
-    void aValidationSplitWithoutValidPatternsIsRefusedBeforeTraining() {
-        RunConfig config = config("1", ", \"deadZone\": {}");
+    void withValidPatterns0AValidationSplitWithoutValidPatternsIsRefusedBeforeTraining() {
+        RunConfig config = config("1", ", \"deadZone\": {\"validPatterns\": 0}");
         Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
         assertThatThrownBy(() -> TrainingRun.run(config, data, null, 4, dir.resolve("t"), false))
                 .isInstanceOf(ConfigException.class)
@@ -112,5 +117,19 @@ class RunDeadZoneTest {
         assertThatThrownBy(() -> EvolutionRun.create(config, dir.resolve("e"), false))
                 .isInstanceOf(ConfigException.class);
         assertThat(Arrays.asList(dir.toFile().list())).doesNotContain("t");
+    }
+
+    @Test
+    void aValidationSplitWithoutValidPatternsIsCalibratedOnTheSample() throws Exception {
+        RunConfig config = config("1", ", \"deadZone\": {}");
+        Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
+        assertThat(data.validation().invalidCount()).isEqualTo(data.validation().size());
+
+        TrainingRun.run(config, data, null, 4, dir, false);
+
+        NetFile net = NetFile.read(dir.resolve(TrainingRun.NET));
+        assertSameZone(net.deadZone(), expected(net.withDeadZone(DeadZone.NONE),
+                DeadZoneCalibration.validSample(config.joint(), config.dataset(), 2000), 99.5, 2));
+        assertThat(net.deadZone().active()).isTrue();
     }
 }

@@ -38,7 +38,7 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * The valid-poses table of a family report against a computation by hand through the other correction path
  * (NetworkCorrector, one orientation at a time, against Joint's exact correction): samples/sweeps/tiny-family.json,
- * whose runs have no zone, so that the report calibrates one per run.
+ * whose runs have no zone, so that the report calibrates one per run, on the sample {@code "deadZone": {}} draws.
  */
 class ValidPoseReportTest {
 
@@ -64,7 +64,11 @@ class ValidPoseReportTest {
         Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
         NetFile net = NetFile.read(dir.resolve("best-net.json"));
         assertThat(net.deadZone().active()).isFalse();
-        DeadZone zone = DeadZoneCalibration.of(net, data.validation(), DeadZoneSpec.DEFAULT.percentile(),
+        // the sample "deadZone": {} draws in a run, not the validation split
+        PatternSet sample = DeadZoneCalibration.validSample(config.joint(), config.dataset(), 2000);
+        assertThat(sample.size()).isEqualTo(2000);
+        assertThat(sample.invalidCount()).isZero();
+        DeadZone zone = DeadZoneCalibration.of(net, sample, DeadZoneSpec.DEFAULT.percentile(),
                 DeadZoneSpec.DEFAULT.ratio());
         NetFile zoned = net.withDeadZone(zone);
         double[] without = figures(new NetworkCorrector(net), config.joint(), data.test());
@@ -109,7 +113,8 @@ class ValidPoseReportTest {
             runs.add(byHand(c));
         }
         Table t = ReportBuilderTest.table(report, "valid-poses");
-        assertThat(t.note()).contains("calibrated by the report on each run's validation split");
+        assertThat(t.note()).contains("calibrated by the report as `\"deadZone\": {}` would calibrate it during the"
+                + " run (the runs had none): on 2000 valid patterns drawn for it");
         List<String> joints = runs.stream().map(ByHand::joint).distinct().toList();
         assertThat(joints).hasSize(3);
         boolean someZone = false;
@@ -120,6 +125,7 @@ class ValidPoseReportTest {
             assertThat(ReportBuilderTest.number(t, j, "runs")).isEqualTo(mine.size());
             assertThat(ReportBuilderTest.number(t, j, "valid test patterns")).isEqualTo(mine.stream()
                     .mapToInt(ByHand::validTest).sum());
+            assertThat(ReportBuilderTest.number(t, j, "valid calibration patterns")).isEqualTo(2000 * mine.size());
             check(t, j, "valid < 0.25 deg, no zone (%) mean", 100 * mean(mine, ByHand::shareWithout));
             check(t, j, "valid < 0.25 deg, zone (%) mean", 100 * mean(mine, ByHand::shareWith));
             check(t, j, "valid < 0.25 deg, zone (%) min", 100 * mine.stream().mapToDouble(ByHand::shareWith).min()

@@ -5,12 +5,17 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
+import org.evojoint.config.ConfigReader;
+import org.evojoint.config.DeadZoneSpec;
+import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
 import org.evojoint.experiment.DeadZoneCalibration;
+import org.evojoint.io.InvalidValueException;
 import org.evojoint.metrics.DeadZone;
 import org.evojoint.netfile.NetFile;
 
@@ -21,14 +26,18 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code evojoint calibrate NET.json --data FILE.csv --out NEW.json}: the net with a smooth dead zone calibrated on
- * the turns of the validation split's valid patterns ({@link DeadZone#calibrate}).
+ * {@code evojoint calibrate NET.json --out NEW.json}: the net with a smooth dead zone calibrated on the turns of
+ * valid patterns ({@link DeadZone#calibrate}): by default those {@code "deadZone": {}} draws in a run, from the
+ * configuration in the net's provenance ({@link DeadZoneCalibration#validSample}), so that the zone of a run's net
+ * is reproduced exactly; with {@code --data FILE.csv}, the valid patterns of that file's validation split.
  */
 @Command(name = "calibrate", mixinStandardHelpOptions = true, sortOptions = false,
         description = "Write a copy of a network file with a smooth dead zone (io.deadZone, net format version 4):"
                 + " corrections that turn by less than the zone's start are the identity, those above its end are"
-                + " unchanged, and a smooth ramp joins them. The start is a percentile of the turns of the"
-                + " validation split's valid patterns, the end a multiple of it (see docs/valid-poses.md).")
+                + " unchanged, and a smooth ramp joins them. The start is a percentile of the network's turns of"
+                + " valid patterns, the end a multiple of it: by default valid patterns drawn for it from the"
+                + " configuration in the net's provenance, as training.deadZone does in a run; with --data, the"
+                + " valid patterns of the file's validation split (see docs/valid-poses.md).")
 final class CalibrateCommand implements Callable<Integer> {
 
     @Spec
@@ -37,8 +46,9 @@ final class CalibrateCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "NET.json", description = "Network file (see docs/net-format.md).")
     Path net;
 
-    @Option(names = {"-d", "--data"}, required = true, paramLabel = "FILE.csv",
-            description = "Dataset file written by 'evojoint dataset'; its validation split is used.")
+    @Option(names = {"-d", "--data"}, paramLabel = "FILE.csv",
+            description = "Dataset file written by 'evojoint dataset': calibrate on its validation split's valid"
+                    + " patterns instead of a sample drawn from the net's provenance.")
     Path data;
 
     @Option(names = {"-o", "--out"}, required = true, paramLabel = "NEW.json", description = "The calibrated net.")
@@ -55,6 +65,12 @@ final class CalibrateCommand implements Callable<Integer> {
             description = "The zone's end as a multiple of its start, above 1 (default: ${DEFAULT-VALUE}).")
     double ratio;
 
+    @Option(names = "--valid-patterns", paramLabel = "N",
+            description = "How many valid patterns to draw from the configuration in the net's provenance, as"
+                    + " training.deadZone.validPatterns does (default: " + DeadZoneSpec.DEFAULT_VALID_PATTERNS
+                    + "); 0 calibrates on the validation split of --data instead.")
+    Integer validPatterns;
+
     @Override
     public Integer call() {
         if (!(percentile >= 0 && percentile <= 100)) {
@@ -63,34 +79,81 @@ final class CalibrateCommand implements Callable<Integer> {
         if (!(ratio > 1) || !Double.isFinite(ratio)) {
             throw new CliException(ExitCodes.USAGE, "--ratio must be above 1, got " + ratio);
         }
+        int sample = validPatterns == null ? (data == null ? DeadZoneSpec.DEFAULT_VALID_PATTERNS : 0) : validPatterns;
+        if (sample < 0 || sample > DeadZoneSpec.MAX_VALID_PATTERNS) {
+            throw new CliException(ExitCodes.USAGE, "--valid-patterns must be an integer in [0, "
+                    + DeadZoneSpec.MAX_VALID_PATTERNS + "], got " + sample);
+        }
+        if (sample > 0 && data != null) {
+            throw new CliException(ExitCodes.USAGE, "--valid-patterns " + sample + " draws its own valid patterns"
+                    + " and --data calibrates on the file's validation split: give one of them");
+        }
+        if (sample == 0 && data == null) {
+            throw new CliException(ExitCodes.USAGE, "--valid-patterns 0 calibrates on a dataset's validation split:"
+                    + " give it with --data FILE.csv");
+        }
         NetFile nf = NetFile.read(net).withDeadZone(DeadZone.NONE);
         Outputs.checkFile(out, force);
-        PatternSet set = DatasetCsv.read(data).split(Split.VALIDATION);
-        int valid = set.size() - set.invalidCount();
-        if (valid == 0) {
-            throw new CliException(ExitCodes.BAD_INPUT, data + ": its validation split has no valid patterns to"
-                    + " calibrate a dead zone on");
+        ObjectNode prov = nf.provenance();
+        ObjectNode cal = prov.putObject("deadZoneCalibration");
+        PatternSet set;
+        String source;
+        if (sample > 0) {
+            RunConfig config = provenanceConfig(nf);
+            try {
+                set = DeadZoneCalibration.validSample(nf.joint(), config.dataset(), sample, "--valid-patterns",
+                        "draw fewer, or calibrate on a dataset's validation split with --data FILE.csv");
+            } catch (InvalidValueException e) {
+                throw new CliException(ExitCodes.BAD_INPUT, net + ": " + e.getMessage());
+            }
+            long seed = config.dataset().seed();
+            cal.put("drawnFrom", "provenance.config");
+            cal.put("datasetSeed", seed);
+            cal.put("sampleSeed", DeadZoneCalibration.sampleSeed(seed));
+            source = String.format(Locale.ROOT, "%d valid patterns drawn from the net's configuration (dataset.seed"
+                    + " %d)", sample, seed);
+        } else {
+            set = DatasetCsv.read(data).split(Split.VALIDATION);
+            if (set.size() == set.invalidCount()) {
+                throw new CliException(ExitCodes.BAD_INPUT, data + ": its validation split has no valid patterns to"
+                        + " calibrate a dead zone on");
+            }
+            cal.put("data", data.toString());
+            cal.put("split", Split.VALIDATION.label());
+            source = (set.size() - set.invalidCount()) + " valid validation patterns";
         }
         DeadZone zone;
         try {
             zone = DeadZoneCalibration.of(nf, set, percentile, ratio);
         } catch (IllegalArgumentException e) {
-            throw new CliException(ExitCodes.BAD_INPUT, data + ": " + e.getMessage());
+            throw new CliException(ExitCodes.BAD_INPUT, (data != null ? data : net) + ": " + e.getMessage());
         }
-        ObjectNode prov = nf.provenance();
-        ObjectNode cal = prov.putObject("deadZoneCalibration");
-        cal.put("data", data.toString());
-        cal.put("split", Split.VALIDATION.label());
-        cal.put("validPatterns", valid);
+        cal.put("validPatterns", set.size() - set.invalidCount());
         cal.put("percentile", percentile);
         cal.put("ratio", ratio);
         NetFile calibrated = new NetFile(nf.network(), nf.target(), nf.targetHemisphere(), nf.inputMode(),
                 nf.limbAxis(), nf.constraint(), prov, zone);
         calibrated.write(out);
         PrintWriter w = spec.commandLine().getOut();
-        w.printf(Locale.ROOT, "dead zone %s to %s deg (the %s-th percentile of %d valid validation patterns' turns,"
-                + " times %s)%nwrote %s%n", zone.startDeg(), zone.endDeg(), EvalReport.plain(percentile), valid,
-                EvalReport.plain(ratio), out);
+        w.printf(Locale.ROOT, "dead zone %s to %s deg (the %s-th percentile of the turns of %s, times %s)%nwrote"
+                + " %s%n",
+                zone.startDeg(), zone.endDeg(), EvalReport.plain(percentile), source, EvalReport.plain(ratio), out);
         return ExitCodes.OK;
+    }
+
+    /** The run configuration in {@code nf}'s provenance, which the valid patterns are drawn from. */
+    private RunConfig provenanceConfig(NetFile nf) {
+        JsonNode config = nf.provenance().get("config");
+        String fix = "; calibrate on a dataset's validation split with --data FILE.csv";
+        if (config == null || !config.isObject()) {
+            throw new CliException(ExitCodes.BAD_INPUT, net + ": its provenance holds no configuration to draw"
+                    + " valid patterns from" + fix);
+        }
+        try {
+            return ConfigReader.fromJson(config);
+        } catch (IllegalArgumentException e) { // ConfigException included
+            throw new CliException(ExitCodes.BAD_INPUT, net + ": its provenance configuration cannot be read ("
+                    + e.getMessage() + ")" + fix);
+        }
     }
 }

@@ -114,7 +114,8 @@ public final class ConfigReader {
         if (s.has("deadZone")) {
             JsonObjectReader z = s.requiredObject("deadZone");
             zone = java.util.Optional.of(new DeadZoneSpec(z.number("percentile", DeadZoneSpec.DEFAULT.percentile()),
-                    z.number("ratio", DeadZoneSpec.DEFAULT.ratio())));
+                    z.number("ratio", DeadZoneSpec.DEFAULT.ratio()),
+                    z.int32("validPatterns", DeadZoneSpec.DEFAULT.validPatterns())));
             z.finish();
         }
         s.finish();

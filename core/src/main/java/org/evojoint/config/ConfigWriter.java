@@ -90,7 +90,8 @@ public final class ConfigWriter {
         o.put("initRange", t.initRange());
         o.put("hidden", t.hidden());
         // written only when set, so that configurations without it stay byte for byte as before the key
-        t.deadZone().ifPresent(z -> o.putObject("deadZone").put("percentile", z.percentile()).put("ratio", z.ratio()));
+        t.deadZone().ifPresent(z -> o.putObject("deadZone").put("percentile", z.percentile()).put("ratio", z.ratio())
+                .put("validPatterns", z.validPatterns()));
         return o;
     }
 

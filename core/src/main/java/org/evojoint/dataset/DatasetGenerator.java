@@ -38,9 +38,20 @@ public final class DatasetGenerator {
     /** Thrown when balancing asks for a class the constraint almost never produces. */
     public static final class BalancingException extends InputException {
         private static final long serialVersionUID = 1L;
+        private final double share;
 
-        BalancingException(String message) {
+        BalancingException(String message, double share) {
             super(message);
+            this.share = share;
+        }
+
+        /**
+         * The share of the draws so far that were of the class that could not be filled (for an invalid share,
+         * the valid or invalid draws), so that a caller can say it in its own words; NaN when no class was short
+         * (too many draws without a unique nearest boundary point).
+         */
+        public double share() {
+            return share;
         }
     }
 
@@ -137,9 +148,9 @@ public final class DatasetGenerator {
         }
         if (quota == null) {
             throw new BalancingException(String.format("cannot generate the %s split: %d of %d draws were excluded"
-                    + " (no unique nearest boundary point)", split.label(), excluded, draws));
+                    + " (no unique nearest boundary point)", split.label(), excluded, draws), Double.NaN);
         }
-        throw new BalancingException(quota.failure(split, draws, needed, budget));
+        throw new BalancingException(quota.failure(split, draws, needed, budget), quota.shortShare(draws));
     }
 
     /** {@link org.evojoint.quaternion.Quaternion#canonical()} in place. */

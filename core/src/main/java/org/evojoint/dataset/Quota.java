@@ -75,18 +75,27 @@ final class Quota {
         return needed;
     }
 
+    /** Whether the unmarked class is the short one: the one short, or the rarer of the two when both are. */
+    private boolean otherShort() {
+        int missingMarked = wantMarked - haveMarked, missingOther = wantOther - haveOther;
+        return missingOther > 0 && (missingMarked <= 0 || drawnOther <= drawnMarked);
+    }
+
+    /** The share of {@code draws} that were of the short class ({@link #otherShort}). */
+    double shortShare(long draws) {
+        return (double) (otherShort() ? drawnOther : drawnMarked) / draws;
+    }
+
     /** The one-line message of a quota that {@code budget} draws cannot fill. */
     String failure(Split split, long draws, double needed, long budget) {
-        int missingMarked = wantMarked - haveMarked, missingOther = wantOther - haveOther;
-        // the class that is short, or the rarer of the two when both are
-        boolean otherMissing = missingOther > 0 && (missingMarked <= 0 || drawnOther <= drawnMarked);
-        long drawnClass = otherMissing ? drawnOther : drawnMarked;
-        int missing = otherMissing ? missingOther : missingMarked;
+        boolean otherMissing = otherShort();
+        int missing = otherMissing ? wantOther - haveOther : wantMarked - haveMarked;
+        double share = shortShare(draws);
         if (!byBoundary) {
             String cls = otherMissing ? "valid" : "invalid";
             return String.format(Locale.ROOT, "cannot balance the %s split to an invalid share of %s: only %.4f%% of"
                     + " draws are %s, so %d more %s patterns would take about %.3g draws (the limit is %d)",
-                    split.label(), spec.invalidShare().getAsDouble(), 100.0 * drawnClass / draws, cls, missing, cls,
+                    split.label(), spec.invalidShare().getAsDouble(), 100.0 * share, cls, missing, cls,
                     needed, budget);
         }
         BoundaryFocus f = spec.boundaryFocus().get();
@@ -95,6 +104,6 @@ final class Quota {
         return String.format(Locale.ROOT, "cannot give the %s split a dataset.boundaryShare of %s within"
                 + " dataset.boundaryBandDeg %s: only %.4f%% of draws are %s, so %d more such patterns would take"
                 + " about %.3g draws (the limit is %d); %s", split.label(), Checks.format(f.share()),
-                Checks.format(f.bandDeg()), 100.0 * drawnClass / draws, cls, missing, needed, budget, fix);
+                Checks.format(f.bandDeg()), 100.0 * share, cls, missing, needed, budget, fix);
     }
 }

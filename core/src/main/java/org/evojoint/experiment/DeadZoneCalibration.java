@@ -1,37 +1,68 @@
 package org.evojoint.experiment;
 
+import java.util.Locale;
+
 import org.evojoint.config.ConfigException;
 import org.evojoint.config.DeadZoneSpec;
 import org.evojoint.config.RunConfig;
+import org.evojoint.constraint.Joint;
 import org.evojoint.dataset.Dataset;
+import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.io.InvalidValueException;
 import org.evojoint.metrics.DeadZone;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.network.Network;
 import org.evojoint.quaternion.Vec3;
+import org.evojoint.random.Rng;
 
 /**
- * The dead zone of a run's network ({@code training.deadZone}, {@code docs/valid-poses.md}): calibrated after
- * training on the turns of the validation split's valid patterns, the split that chose the network and that the
- * test split stays independent of.
+ * The dead zone of a run's network ({@code training.deadZone}, {@code docs/valid-poses.md}), calibrated after
+ * training on the network's turns of valid patterns that the test split stays independent of.
+ *
+ * <p>By default those are {@link DeadZoneSpec#validPatterns()} valid patterns drawn for the purpose
+ * ({@link #validSample}): the zone starts at a high percentile of the turns, and a percentile is only as good as
+ * the number of patterns it rests on. The validation split holds the valid patterns the sampler happens to give,
+ * a few hundred on a polygon and a handful on a small cone, where its 99.5th percentile is mostly noise. With
+ * {@code validPatterns} 0 the zone is calibrated on the validation split's valid patterns instead, as before the
+ * key.
  */
 public final class DeadZoneCalibration {
+
+    /**
+     * The key of the calibration sample's seed among the streams of {@code dataset.seed}: the dataset's three splits
+     * draw from the keys 0 to 2 ({@link DatasetGenerator}), so the sample is independent of all of them.
+     */
+    static final long SAMPLE_STREAM = 3;
+
+    /** The key of the sample's size. */
+    private static final String SAMPLE_KEY = "training.deadZone.validPatterns";
 
     private DeadZoneCalibration() {
     }
 
     /**
-     * Refuses, before any training, a configuration that asks for a dead zone whose validation split has no valid
-     * pattern to calibrate it on.
+     * Refuses, before any training, a configuration that asks for a dead zone it cannot calibrate: with
+     * {@code validPatterns} 0, a validation split without valid patterns; otherwise a valid region the sampler
+     * (almost) never hits, found by drawing the sample (deterministic, so the calibration after training draws the
+     * same patterns again).
      */
     public static void check(RunConfig config, Dataset data) {
-        if (config.training().deadZone().isPresent() && data.validation().invalidCount() == data.validation().size()) {
+        if (config.training().deadZone().isEmpty()) {
+            return;
+        }
+        DeadZoneSpec spec = config.training().deadZone().get();
+        if (spec.drawsSample()) {
+            validSample(config.joint(), config.dataset(), spec.validPatterns());
+        } else if (data.validation().invalidCount() == data.validation().size()) {
             throw new ConfigException("training.deadZone", "needs valid patterns in the validation split to be"
-                    + " calibrated on, and it has none (set dataset.invalidShare below 1, or a larger split)");
+                    + " calibrated on, and it has none (set dataset.invalidShare below 1, or a larger split, or"
+                    + " training.deadZone.validPatterns above 0)");
         }
     }
 
@@ -40,13 +71,16 @@ public final class DeadZoneCalibration {
         if (config.training().deadZone().isEmpty()) {
             return DeadZone.NONE;
         }
-        return of(config.training().deadZone().get(), config, net, data.validation());
+        DeadZoneSpec spec = config.training().deadZone().get();
+        PatternSet set = spec.drawsSample() ? validSample(config.joint(), config.dataset(), spec.validPatterns())
+                : data.validation();
+        return of(spec, config, net, set);
     }
 
-    /** The zone calibrated by {@code spec} on the valid patterns of {@code validation}. */
-    public static DeadZone of(DeadZoneSpec spec, RunConfig config, Network net, PatternSet validation) {
+    /** The zone calibrated by {@code spec}'s percentile and ratio on the valid patterns of {@code set}. */
+    public static DeadZone of(DeadZoneSpec spec, RunConfig config, Network net, PatternSet set) {
         double[] valid = validTurns(net, config.dataset().target(), config.dataset().targetHemisphere(),
-                config.dataset().inputMode(), config.limbAxis(), validation);
+                config.dataset().inputMode(), config.limbAxis(), set);
         try {
             return DeadZone.calibrate(valid, spec.percentile(), spec.ratio());
         } catch (IllegalArgumentException e) {
@@ -55,12 +89,57 @@ public final class DeadZoneCalibration {
     }
 
     /**
-     * The zone calibrated on the valid patterns of {@code validation} for the network of {@code net}, applied as
-     * the file says without any zone it has ({@link DeadZone#calibrate}, whose refusals it throws).
+     * The zone calibrated on the valid patterns of {@code set} for the network of {@code net}, applied as the file
+     * says without any zone it has ({@link DeadZone#calibrate}, whose refusals it throws).
      */
-    public static DeadZone of(NetFile net, PatternSet validation, double percentile, double ratio) {
+    public static DeadZone of(NetFile net, PatternSet set, double percentile, double ratio) {
         return DeadZone.calibrate(validTurns(net.network(), net.target(), net.targetHemisphere(), net.inputMode(),
-                net.limbAxis(), validation), percentile, ratio);
+                net.limbAxis(), set), percentile, ratio);
+    }
+
+    /**
+     * {@code count} valid patterns for {@code joint}, drawn as {@code dataset} draws its validation split (the same
+     * sampler, hemisphere, target, target hemisphere and input mode) but with valid patterns only, by the
+     * generator's rejection sampling, from {@link #sampleSeed}: the same patterns for the same {@code dataset.seed}
+     * whatever the thread count, independent of the dataset's splits. A valid region too rarely hit for the
+     * generator's budget of draws (about one valid draw in 2000) is refused in one line, at the generator's first
+     * feasibility probe when it is never hit.
+     *
+     * @throws ConfigException naming {@code training.deadZone.validPatterns}
+     */
+    public static PatternSet validSample(Joint joint, DatasetSpec dataset, int count) {
+        try {
+            return validSample(joint, dataset, count, SAMPLE_KEY,
+                    "lower it, or set it to 0 to calibrate on the validation split's valid patterns");
+        } catch (InvalidValueException e) {
+            throw ConfigException.of(e);
+        }
+    }
+
+    /**
+     * {@link #validSample(Joint, DatasetSpec, int)}, its refusal naming {@code key} (the setting that asked for
+     * {@code count}) and ending with {@code fix}, what to do instead.
+     *
+     * @throws InvalidValueException naming {@code key}
+     */
+    public static PatternSet validSample(Joint joint, DatasetSpec dataset, int count, String key, String fix) {
+        DatasetSpec spec = dataset.toBuilder().splits(count, 0, 0).invalidShare(0).noBoundaryFocus()
+                .seed(sampleSeed(dataset.seed())).build();
+        try {
+            return DatasetGenerator.generate(joint, spec).train();
+        } catch (DatasetGenerator.BalancingException e) {
+            throw new InvalidValueException(key, String.format(Locale.ROOT, "cannot draw %d valid patterns to"
+                    + " calibrate the dead zone on: only %.4f%% of the sampler's draws are valid; %s", count,
+                    100 * e.share(), fix));
+        }
+    }
+
+    /**
+     * The seed of the calibration sample of a dataset seeded by {@code datasetSeed}: a stream of its own
+     * ({@link #SAMPLE_STREAM}), non-negative as the sweeps' derived seeds are.
+     */
+    public static long sampleSeed(long datasetSeed) {
+        return Rng.stream(datasetSeed, SAMPLE_STREAM).nextLong() >>> 1;
     }
 
     /** The turns in radians of the network's correction of the valid patterns of {@code set}, without a zone. */

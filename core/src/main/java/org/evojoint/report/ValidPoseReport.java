@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.function.ToDoubleFunction;
 
+import org.evojoint.config.DeadZoneSpec;
 import org.evojoint.correction.BoundaryJump;
 import org.evojoint.metrics.ValidTurns;
 import org.evojoint.report.FamilyCells.Choice;
@@ -61,7 +62,7 @@ final class ValidPoseReport {
             }
         }
         List<String> cols = new ArrayList<>(f.columns());
-        cols.addAll(List.of(f.name(), "kind", "runs", "valid test patterns", "valid validation patterns",
+        cols.addAll(List.of(f.name(), "kind", "runs", "valid test patterns", "valid calibration patterns",
                 "runs with >= 99 % below 0.25 deg, zone"));
         for (Column c : COLUMNS) {
             cols.add(c.name() + " mean");
@@ -81,15 +82,17 @@ final class ValidPoseReport {
                 }
             }
         }
-        String zones = calibrated == runs ? "calibrated by the report on each run's validation split as `\"deadZone\":"
-                + " {}` would calibrate it during the run (the 99.5th percentile of the valid patterns' turns, an end"
-                + " twice the start; the runs had none)" : calibrated == 0 ? "each net's own (`io.deadZone`)"
+        String zones = calibrated == runs ? "calibrated by the report as `\"deadZone\": {}` would calibrate it during"
+                + " the run (the runs had none): on " + DeadZoneSpec.DEFAULT.validPatterns() + " valid patterns drawn"
+                + " for it from the run's dataset settings, independent of its splits, the 99.5th percentile of their"
+                + " turns and an end twice the start" : calibrated == 0 ? "each net's own (`io.deadZone`)"
                 : "each net's own where it has one (" + (runs - calibrated) + " runs), else calibrated by the report"
                 + " as `\"deadZone\": {}` would (" + calibrated + " runs)";
         return new Table("valid-poses", "Valid poses: the dead zone on the family", "Test split, best network of each"
                 + " complete run, without a dead zone and with one (docs/valid-poses.md); the zone is " + zones + "."
-                + " `valid test patterns` and `valid validation patterns` are summed over the row's runs: what the shares and"
-                + " the zones rest on (few for a small cone, whose valid region the sampler rarely hits). A joint's row:"
+                + " `valid test patterns` and `valid calibration patterns` are summed over the row's runs: what the"
+                + " shares and the zones rest on (a small cone's test split holds few, the sampler rarely hitting its"
+                + " valid region). A joint's row:"
                 + " the mean over its runs and the min (share) or max (the others) over them; a group's"
                 + " row: the mean over its joints of their means, and the min or max over all its runs. Issue 9's aim:"
                 + " at least " + Math.round(100 * AIM_SHARE) + " % of valid orientations turned by less than "
@@ -98,7 +101,7 @@ final class ValidPoseReport {
                 + " correction's (each run's largest change between orientations " + BoundaryJump.DEFAULT_DELTA_DEG
                 + " degree either side of the boundary, " + BoundaryJump.DEFAULT_DRAWS + " directions, the same"
                 + " for every run). A share is empty where a test split has no valid pattern, and a zone is none"
-                + " (0 to 0) where a validation split has none to calibrate it on.", cols, rows);
+                + " (0 to 0) where no valid pattern could be drawn to calibrate it on.", cols, rows);
     }
 
     private static List<Table.Cell> row(Choice c, String joint, String kind, List<CellResult> runs,

@@ -1,6 +1,10 @@
 package org.evojoint.report;
 
+import com.fasterxml.jackson.databind.JsonNode;
+
+import org.evojoint.config.ConfigException;
 import org.evojoint.config.DeadZoneSpec;
+import org.evojoint.config.RunConfig;
 import org.evojoint.correction.BoundaryJump;
 import org.evojoint.correction.NetworkCorrector;
 import org.evojoint.dataset.Dataset;
@@ -18,26 +22,30 @@ import org.evojoint.netfile.NetFile;
  * {@link ValidTurns#SMALL_DEG} and the mean endpoint error of the invalid patterns, for the network without any
  * zone and with one; and the largest change of the corrected orientation across the boundary with the zone, beside
  * the exact correction's. The zone is the net's own when its file has one, else one calibrated here as
- * {@code "deadZone": {}} would calibrate it during the run ({@link DeadZoneSpec#DEFAULT} on the validation split),
- * so that a sweep run without zones shows what they would do. Immutable.
+ * {@code "deadZone": {}} would calibrate it during the run ({@link DeadZoneSpec#DEFAULT}: on its sample of valid
+ * patterns drawn from the run's dataset settings, {@link DeadZoneCalibration#validSample}), so that a sweep run
+ * without zones shows what they would do. Immutable.
  *
- * @param validTest       the test split's valid patterns, which the shares are of
- * @param validCalibration the validation split's valid patterns, which a zone calibrated here is of
- * @param zoneCalibrated  whether the zone was calibrated here (the net had none)
- * @param zone            the zone ({@link DeadZone#NONE} when the validation split has no valid pattern to
- *                        calibrate one on)
- * @param shareWithout    the test split's share of valid orientations turned by less than 0.25 degree, no zone
- *                        ({@code NaN} when the split has no valid pattern)
- * @param shareWith       the same with the zone
- * @param invalidWithout  the test split's mean endpoint error of the invalid patterns, no zone ({@code NaN} when
- *                        it has none)
- * @param invalidWith     the same with the zone
- * @param jumpNetDeg      the largest change of the corrected orientation across the boundary, degrees, network
- *                        with the zone ({@link BoundaryJump}, its default draws, distance and seed 1)
- * @param jumpExactDeg    the same for the exact correction
+ * @param validTest        the test split's valid patterns, which the shares are of
+ * @param validCalibration the valid patterns the zone was calibrated on: a zone calibrated here, its sample's
+ *                         (0 when none could be drawn); the net's own, those its provenance or its run's
+ *                         {@code training.deadZone} says (the sample's size, or the validation split's valid
+ *                         patterns for {@code validPatterns} 0 or a net that does not say)
+ * @param zoneCalibrated   whether the zone was calibrated here (the net had none)
+ * @param zone             the zone ({@link DeadZone#NONE} when no valid pattern could be drawn to calibrate one on)
+ * @param shareWithout     the test split's share of valid orientations turned by less than 0.25 degree, no zone
+ *                         ({@code NaN} when the split has no valid pattern)
+ * @param shareWith        the same with the zone
+ * @param invalidWithout   the test split's mean endpoint error of the invalid patterns, no zone ({@code NaN} when
+ *                         it has none)
+ * @param invalidWith      the same with the zone
+ * @param jumpNetDeg       the largest change of the corrected orientation across the boundary, degrees, network
+ *                         with the zone ({@link BoundaryJump}, its default draws, distance and seed 1)
+ * @param jumpExactDeg     the same for the exact correction
  */
-public record ValidPoses(int validTest, int validCalibration, boolean zoneCalibrated, DeadZone zone, double shareWithout, double shareWith,
-                         double invalidWithout, double invalidWith, double jumpNetDeg, double jumpExactDeg) {
+public record ValidPoses(int validTest, int validCalibration, boolean zoneCalibrated, DeadZone zone,
+                         double shareWithout, double shareWith, double invalidWithout, double invalidWith,
+                         double jumpNetDeg, double jumpExactDeg) {
 
     /** The seed of the boundary-jump directions: fixed, so that every run is measured on the same pairs. */
     static final long JUMP_SEED = 1;
@@ -45,18 +53,25 @@ public record ValidPoses(int validTest, int validCalibration, boolean zoneCalibr
     /** The figures of {@code cell}'s best network on {@code data}, the cell's dataset. */
     public static ValidPoses of(CellResult cell, Dataset data) {
         NetFile net = NetFile.read(cell.dir().resolve(EvolutionRun.BEST_NET));
-        return of(net, data);
+        return of(net, cell.config(), data);
     }
 
-    /** The figures of {@code net} on the test split of {@code data}, calibrating a zone on its validation split. */
-    public static ValidPoses of(NetFile net, Dataset data) {
+    /**
+     * The figures of {@code net} on the test split of {@code data}, the dataset of {@code config}, the net's run's
+     * configuration, calibrating a zone on the sample {@code "deadZone": {}} draws from it when the net has none.
+     */
+    public static ValidPoses of(NetFile net, RunConfig config, Dataset data) {
         NetFile raw = net.withDeadZone(DeadZone.NONE);
         boolean calibrate = !net.deadZone().active();
         DeadZone zone = net.deadZone();
+        int calibration;
         if (calibrate) {
-            PatternSet v = data.validation();
-            zone = v.invalidCount() == v.size() ? DeadZone.NONE : DeadZoneCalibration.of(raw, v,
+            PatternSet sample = defaultSample(config);
+            calibration = sample.size();
+            zone = sample.size() == 0 ? DeadZone.NONE : DeadZoneCalibration.of(raw, sample,
                     DeadZoneSpec.DEFAULT.percentile(), DeadZoneSpec.DEFAULT.ratio());
+        } else {
+            calibration = ownCalibration(net, config, data.validation());
         }
         PatternSet test = data.test();
         double[][] fed = raw.inputMode().trainingSet(test, raw.target(), raw.targetHemisphere(), raw.limbAxis())
@@ -65,10 +80,32 @@ public record ValidPoses(int validTest, int validCalibration, boolean zoneCalibr
         BoundaryJump jump = BoundaryJump.measure(new NetworkCorrector(raw.withDeadZone(zone)),
                 BoundaryJump.DEFAULT_DRAWS, BoundaryJump.DEFAULT_DELTA_DEG, JUMP_SEED);
         int validTest = test.size() - test.invalidCount();
-        int validCalibration = data.validation().size() - data.validation().invalidCount();
-        return new ValidPoses(validTest, validCalibration, calibrate, zone, share(raw, test, out, DeadZone.NONE), share(raw, test, out, zone),
-                invalid(raw, test, out, DeadZone.NONE), invalid(raw, test, out, zone), jump.maxNetDeg(),
-                jump.maxExactDeg());
+        return new ValidPoses(validTest, calibration, calibrate, zone, share(raw, test, out, DeadZone.NONE),
+                share(raw, test, out, zone), invalid(raw, test, out, DeadZone.NONE), invalid(raw, test, out, zone),
+                jump.maxNetDeg(), jump.maxExactDeg());
+    }
+
+    /** The sample {@code "deadZone": {}} calibrates on in a run of {@code config}; empty when it cannot be drawn. */
+    private static PatternSet defaultSample(RunConfig config) {
+        try {
+            return DeadZoneCalibration.validSample(config.joint(), config.dataset(),
+                    DeadZoneSpec.DEFAULT.validPatterns());
+        } catch (ConfigException e) { // a valid region the sampler (almost) never hits: no zone, as the run would
+            return PatternSet.empty();
+        }
+    }
+
+    /**
+     * The valid patterns a net's own zone was calibrated on: those {@code evojoint calibrate} recorded in its
+     * provenance, else those of its run's {@code training.deadZone}, else the validation split's.
+     */
+    private static int ownCalibration(NetFile net, RunConfig config, PatternSet validation) {
+        JsonNode recorded = net.provenance().path("deadZoneCalibration").path("validPatterns");
+        if (recorded.canConvertToInt()) {
+            return recorded.intValue();
+        }
+        return config.training().deadZone().filter(DeadZoneSpec::drawsSample).map(DeadZoneSpec::validPatterns)
+                .orElse(validation.size() - validation.invalidCount());
     }
 
     private static double share(NetFile n, PatternSet set, double[][] out, DeadZone zone) {

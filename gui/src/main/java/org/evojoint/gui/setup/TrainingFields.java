@@ -41,6 +41,8 @@ public final class TrainingFields {
     private final ObjectProperty<Double> deadZonePercentile = new SimpleObjectProperty<>(this, "deadZonePercentile");
     /** {@code training.deadZone.ratio}, kept while there is no zone (the file has it only with one). */
     private final DoubleProperty deadZoneRatio = new SimpleDoubleProperty(this, "deadZoneRatio");
+    /** {@code training.deadZone.validPatterns}, kept while there is no zone as the ratio is. */
+    private final IntegerProperty deadZoneValidPatterns = new SimpleIntegerProperty(this, "deadZoneValidPatterns");
 
     TrainingFields() {
     }
@@ -48,12 +50,14 @@ public final class TrainingFields {
     /** Every property, for a listener on all of them. */
     List<Observable> observables() {
         return List.of(algorithm, etaPlus, etaMinus, initialStep, minStep, maxStep, maxEpochs, stopError, stopMeasure,
-                weightInit, initRange, hidden, deadZonePercentile, deadZoneRatio);
+                weightInit, initRange, hidden, deadZonePercentile, deadZoneRatio, deadZoneValidPatterns);
     }
 
     void show(TrainingConfig t) {
         deadZonePercentile.set(t.deadZone().map(DeadZoneSpec::percentile).orElse(null));
         deadZoneRatio.set(t.deadZone().map(DeadZoneSpec::ratio).orElse(DeadZoneSpec.DEFAULT.ratio()));
+        deadZoneValidPatterns.set(t.deadZone().map(DeadZoneSpec::validPatterns)
+                .orElse(DeadZoneSpec.DEFAULT.validPatterns()));
         RpropSettings r = t.rprop();
         algorithm.set(r.variant());
         etaPlus.set(r.etaPlus());
@@ -76,7 +80,8 @@ public final class TrainingFields {
                 .maxEpochs(maxEpochs.get()).stopError(stopError.get()).stopMeasure(stopMeasure.get())
                 .weightInit(weightInit.get()).initRange(initRange.get()).hidden(hidden.get())
                 .deadZone(deadZonePercentile.get() == null ? Optional.empty()
-                        : Optional.of(new DeadZoneSpec(deadZonePercentile.get(), deadZoneRatio.get())))
+                        : Optional.of(new DeadZoneSpec(deadZonePercentile.get(), deadZoneRatio.get(),
+                                deadZoneValidPatterns.get())))
                 .build();
     }
 
@@ -92,8 +97,10 @@ public final class TrainingFields {
     public ObjectProperty<WeightInit> weightInitProperty() { return weightInit; }
     public DoubleProperty initRangeProperty() { return initRange; }
     public IntegerProperty hiddenProperty() { return hidden; }
-    /** Where the dead zone starts, a percentile of the validation split's valid turns; null for no zone. */
+    /** Where the dead zone starts, a percentile of the network's turns of valid patterns; null for no zone. */
     public ObjectProperty<Double> deadZonePercentileProperty() { return deadZonePercentile; }
     /** The dead zone's end over its start; used only with a percentile. */
     public DoubleProperty deadZoneRatioProperty() { return deadZoneRatio; }
+    /** How many valid patterns the zone is calibrated on, 0 for the validation split's; only with a percentile. */
+    public IntegerProperty deadZoneValidPatternsProperty() { return deadZoneValidPatterns; }
 }

@@ -115,10 +115,12 @@ public final class KeyHelp {
         entry("training.hidden", new Help("integer ≥ 0", "20",
                 "hidden nodes of evojoint train's default layered network")),
         entry("training.deadZone.percentile", new Help("number in [50, 100], or null for no dead zone", "null",
-                "where the dead zone starts: this percentile of the turns of the validation split's valid patterns"
-                        + " (below)")),
+                "where the dead zone starts: this percentile of the network's turns of valid patterns (below)")),
         entry("training.deadZone.ratio", new Help("number in (1, 100]", "2",
-                "the dead zone's end over its start (below)")));
+                "the dead zone's end over its start (below)")),
+        entry("training.deadZone.validPatterns", new Help("integer in [0, 1000000]", "2000",
+                "how many valid patterns are drawn to calibrate the dead zone on; 0: the validation split's valid"
+                        + " patterns (below)")));
 
     private KeyHelp() {
     }

@@ -150,6 +150,8 @@ final class SetupSections {
                 "none: no dead zone");
         f.number("training.deadZone.ratio", "Dead zone ratio", t.deadZoneRatioProperty())
                 .disableProperty().bind(t.deadZonePercentileProperty().isNull());
+        f.integer("training.deadZone.validPatterns", "Dead zone valid patterns", t.deadZoneValidPatternsProperty())
+                .disableProperty().bind(t.deadZonePercentileProperty().isNull());
         f.wide(reset("reset-training", "Reset to Table I defaults", m::resetTraining));
         return pane("Training", "section-training", f);
     }
