@@ -190,25 +190,29 @@ class SetupViewModelTest {
     void theDeadZoneFieldsShowTheFilesZoneAndBuildIt() throws Exception {
         Path p = tmp.resolve("dead-zone.json");
         Files.writeString(p, "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 40},"
-                + " \"training\": {\"deadZone\": {\"percentile\": 99, \"ratio\": 3}}}");
+                + " \"training\": {\"deadZone\": {\"percentile\": 99, \"ratio\": 3, \"validPatterns\": 500}}}");
         SetupViewModel m = new SetupViewModel();
         assertThat(m.training().deadZonePercentileProperty().get()).isNull(); // the default: no zone
+        assertThat(m.training().deadZoneValidPatternsProperty().get()).isEqualTo(2000);
         assertThat(m.config().orElseThrow().training().deadZone()).isEmpty();
         assertThat(m.load(p)).isTrue();
         assertThat(m.training().deadZonePercentileProperty().get()).isEqualTo(99);
         assertThat(m.training().deadZoneRatioProperty().get()).isEqualTo(3);
+        assertThat(m.training().deadZoneValidPatternsProperty().get()).isEqualTo(500);
         m.generationsProperty().set(3);
-        assertThat(m.config().orElseThrow().training().deadZone()).contains(new DeadZoneSpec(99, 3));
+        assertThat(m.config().orElseThrow().training().deadZone()).contains(new DeadZoneSpec(99, 3, 500));
 
-        // a blank percentile is no zone; the ratio stays for the next zone
+        // a blank percentile is no zone; the ratio and the sample's size stay for the next zone
         assertThat(m.commitOptionalNumber("training.deadZone.percentile", "", m.training()
                 .deadZonePercentileProperty())).isTrue();
         assertThat(m.config().orElseThrow().training().deadZone()).isEmpty();
         assertThat(m.training().deadZoneRatioProperty().get()).isEqualTo(3);
+        assertThat(m.training().deadZoneValidPatternsProperty().get()).isEqualTo(500);
+        m.training().deadZoneValidPatternsProperty().set(0);
         assertThat(m.commitOptionalNumber("training.deadZone.percentile", "99.5", m.training()
                 .deadZonePercentileProperty())).isTrue();
         RunConfig built = m.config().orElseThrow();
-        assertThat(built.training().deadZone()).contains(new DeadZoneSpec(99.5, 3));
+        assertThat(built.training().deadZone()).contains(new DeadZoneSpec(99.5, 3, 0));
         Path saved = tmp.resolve("saved.json");
         assertThat(m.save(saved)).isTrue();
         assertThat(ConfigReader.read(saved)).isEqualTo(built);
@@ -218,6 +222,12 @@ class SetupViewModelTest {
         ((ObjectNode) bad.get("training")).putObject("deadZone").put("percentile", 40).put("ratio", 3);
         m.training().deadZonePercentileProperty().set(40.0);
         assertThat(m.errors()).containsOnlyKeys("training.deadZone.percentile");
+        assertThat(m.errors().values()).containsExactly(messageOf(bad.toString()));
+        m.training().deadZonePercentileProperty().set(99.0);
+        m.training().deadZoneValidPatternsProperty().set(-1);
+        ((ObjectNode) bad.get("training")).putObject("deadZone").put("percentile", 99).put("ratio", 3)
+                .put("validPatterns", -1);
+        assertThat(m.errors()).containsOnlyKeys("training.deadZone.validPatterns");
         assertThat(m.errors().values()).containsExactly(messageOf(bad.toString()));
     }
 
