@@ -120,7 +120,8 @@ final class CalibrateCommand implements Callable<Integer> {
             }
             cal.put("data", data.toString());
             cal.put("split", Split.VALIDATION.label());
-            source = (set.size() - set.invalidCount()) + " valid validation patterns";
+            int valid = set.size() - set.invalidCount();
+            source = valid + (valid == 1 ? " valid validation pattern" : " valid validation patterns");
         }
         DeadZone zone;
         try {
