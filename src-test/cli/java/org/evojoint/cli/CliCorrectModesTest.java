@@ -93,7 +93,8 @@ class CliCorrectModesTest {
     void evalWarnsWithCountsAndUsesTheNetsMode() throws Exception {
         Path uniform = dir.resolve("uniform.json");
         Files.writeString(uniform, Files.readString(CliRun.sample(CliRun.REGULAR))
-                .replace("\"sampler\": \"swing\"", "\"sampler\": \"uniform\""));
+                .replace("\"sampler\": \"swing\"", "\"sampler\": \"uniform\"")
+                .replace("\"target\": \"endpoint\"", "\"target\": \"correction\"")); // the nets' target
         Path csv = dir.resolve("uniform.csv");
         assertThat(CliRun.of("dataset", uniform, "--out", csv).exitCode()).isZero();
 

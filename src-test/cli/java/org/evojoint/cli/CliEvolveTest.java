@@ -2,6 +2,7 @@ package org.evojoint.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -114,7 +115,7 @@ class CliEvolveTest {
     void trainRefusesADatasetWhoseTargetsAreOfAnotherKind(@TempDir Path tmp) throws Exception {
         TrainedNets.Fixture corrected = TrainedNets.write(tmp, TargetKind.CORRECTED);
         TrainedNets.Fixture correction = TrainedNets.write(tmp, TargetKind.CORRECTION);
-        Path regular = CliRun.sample(CliRun.REGULAR);
+        Path regular = correctionSample(tmp);
 
         CliRun bad = CliRun.of("train", regular, "--data", corrected.csv(), "--out", tmp.resolve("bad"));
         CliRun good = CliRun.of("train", regular, "--data", correction.csv(), "--out", tmp.resolve("good"), "--json");
@@ -132,7 +133,7 @@ class CliEvolveTest {
     @Test
     void trainRefusesAnInitialNetOfAnotherInputMode(@TempDir Path tmp) throws Exception {
         TrainedNets.Fixture raw = TrainedNets.write(tmp, TargetKind.CORRECTION); // a quaternion-mode net
-        Path regular = CliRun.sample(CliRun.REGULAR); // dataset.inputMode swing, the default
+        Path regular = correctionSample(tmp); // dataset.inputMode swing, the default
         ObjectNode quaternion = (ObjectNode) Json.readTree(regular);
         ((ObjectNode) quaternion.get("dataset")).put("inputMode", "quaternion");
         Path rawConfig = CliRun.write(tmp, "raw.json", Json.write(quaternion));
@@ -191,5 +192,11 @@ class CliEvolveTest {
         assertThat(evalPlain.exitCode()).as(evalPlain.err()).isZero();
         assertThat(eval.err().replace(dir.toString(), "NET")).isEqualTo(evalPlain.err().replace(plainDir.toString(),
                 "NET"));
+    }
+
+    /** The regular sample with the fixtures' target, the correction (the sample's own is the endpoint). */
+    private static Path correctionSample(Path tmp) throws IOException {
+        return CliRun.write(tmp, "regular-correction.json", Files.readString(CliRun.sample(CliRun.REGULAR))
+                .replace("\"target\": \"endpoint\"", "\"target\": \"correction\""));
     }
 }

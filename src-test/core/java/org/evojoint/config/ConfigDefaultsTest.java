@@ -25,7 +25,8 @@ class ConfigDefaultsTest {
         assertThat(c.limbAxis()).isEqualTo(Vec3.Y);
         assertThat(c.constraint()).isEqualTo(new ConstraintConfig.Cone(Vec3.Y, 30));
         assertThat(c.dataset()).isEqualTo(new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
-                HemisphereMode.AS_SAMPLED, TargetKind.CORRECTION, OptionalDouble.empty(), 1));
+                HemisphereMode.AS_SAMPLED, TargetKind.ENDPOINT, OptionalDouble.empty(), 1));
+        assertThat(c.dataset().target()).as("evojoint's, issue 9").isEqualTo(TargetKind.ENDPOINT);
     }
 
     @Test
@@ -91,10 +92,11 @@ class ConfigDefaultsTest {
 
     @Test
     void theTargetHemisphereIsReadAndWrittenOnlyWhenNotTheDefault() {
-        String cone = "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}";
-        RunConfig plain = ConfigReader.parse(cone + "}");
-        RunConfig input = ConfigReader.parse(cone + ", \"dataset\": {\"targetHemisphere\": \"input\"}}");
-        RunConfig canonical = ConfigReader.parse(cone + ", \"dataset\": {\"targetHemisphere\": \"canonical\"}}");
+        // a correction's second quaternion (an endpoint, the default target, has none)
+        String cone = "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}, \"dataset\": {\"target\": \"correction\"";
+        RunConfig plain = ConfigReader.parse(cone + "}}");
+        RunConfig input = ConfigReader.parse(cone + ", \"targetHemisphere\": \"input\"}}");
+        RunConfig canonical = ConfigReader.parse(cone + ", \"targetHemisphere\": \"canonical\"}}");
 
         assertThat(plain.dataset().targetHemisphere()).isEqualTo(TargetHemisphere.INPUT);
         assertThat(input).isEqualTo(plain);

@@ -75,7 +75,7 @@ class ConfigRoundTripProperties {
 
         assertThat(json).contains("\"axis\" : \"Y\"", "\"center\" : \"Y\"", "\"sampler\" : \"swing\"",
                 "\"train\" : 1000", "\"validation\" : 500", "\"test\" : 1000", "\"hemisphere\" : \"as-sampled\"",
-                "\"target\" : \"correction\"", "\"seed\" : 1");
+                "\"target\" : \"endpoint\"", "\"seed\" : 1");
     }
 
     @Provide
@@ -92,7 +92,7 @@ class ConfigRoundTripProperties {
 
         String json = ConfigWriter.toJsonString(c);
 
-        assertThat(json).contains("\"maxHidden\" : 20", "\"generations\" : 50", "\"population\" : 20",
+        assertThat(json).contains("\"maxHidden\" : 30", "\"lamarckian\" : true", "\"elitism\" : 1", "\"generations\" : 50", "\"population\" : 20",
                 "\"regularizationWeight\" : 0.01", "\"mutationRate\" : null", "\"algorithm\" : \"irprop+\"",
                 "\"initialStep\" : 0.1", "\"stopError\" : 0.001", "\"maxEpochs\" : 500",
                 "\"activations\" : [ \"logistic\", \"tanh\", \"identity\" ]");

@@ -30,9 +30,10 @@ class ConfigSamplesTest {
         assertThat(c.dataset().validation()).isEqualTo(500);
         assertThat(c.dataset().test()).isEqualTo(1000);
         assertThat(c.dataset().hemisphere()).isEqualTo(HemisphereMode.AS_SAMPLED);
-        assertThat(c.dataset().target()).isEqualTo(TargetKind.CORRECTION);
+        assertThat(c.dataset().target()).isEqualTo(TargetKind.ENDPOINT);
         assertThat(c.dataset().invalidShare()).isEqualTo(OptionalDouble.empty());
         assertThat(c.dataset().seed()).isEqualTo(1L);
+        assertThat(c.training().deadZone()).contains(DeadZoneSpec.DEFAULT);
         assertThat(c.joint().constraint()).isInstanceOf(ConeConstraint.class);
         assertThat(((ConeConstraint) c.joint().constraint()).radiusDegrees()).isCloseTo(20, within(1e-12));
     }

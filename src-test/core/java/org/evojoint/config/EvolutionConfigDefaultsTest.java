@@ -19,10 +19,10 @@ class EvolutionConfigDefaultsTest {
     private static final RunConfig MINIMAL = ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}");
 
     @Test
-    void evolutionDefaultsAreTableOneWithLamarckianInheritance() {
+    void evolutionDefaultsAreTableOneWithLamarckianInheritanceAndThirtyHiddenNodes() {
         EvolutionConfig e = MINIMAL.evolution();
 
-        assertThat(e.maxHidden()).isEqualTo(20);
+        assertThat(e.maxHidden()).as("evojoint's: Table I's 20, and room for 10 more").isEqualTo(30);
         assertThat(e.generations()).isEqualTo(50);
         assertThat(e.population()).isEqualTo(20);
         assertThat(e.regularizationWeight()).isEqualTo(0.01);
@@ -57,7 +57,8 @@ class EvolutionConfigDefaultsTest {
         assertThat(e).isEqualTo(EvolutionConfig.TABLE_I);
         assertThat(e.elitism()).isZero();
         assertThat(e.lamarckian()).isFalse();
-        assertThat(e.toBuilder().elitism(1).lamarckian(true).build()).isEqualTo(EvolutionConfig.DEFAULT);
+        assertThat(e.maxHidden()).isEqualTo(20);
+        assertThat(e.toBuilder().elitism(1).lamarckian(true).maxHidden(30).build()).isEqualTo(EvolutionConfig.DEFAULT);
     }
 
     @Test

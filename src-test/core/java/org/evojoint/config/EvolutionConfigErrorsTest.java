@@ -41,7 +41,7 @@ class EvolutionConfigErrorsTest {
                 evo("\"regularizationWeight\": 1.5", "evolution.regularizationWeight", "got 1.5"),
                 evo("\"generations\": 0", "evolution.generations", "got 0"),
                 evo("\"maxHidden\": -1", "evolution.maxHidden", "got -1"),
-                evo("\"hiddenLayers\": 21", "evolution.hiddenLayers", "[0, 20], got 21"),
+                evo("\"hiddenLayers\": 31", "evolution.hiddenLayers", "[0, 30], got 31"),
                 evo("\"maxHidden\": 5, \"hiddenLayers\": 6", "evolution.hiddenLayers", "[0, 5], got 6"),
                 evo("\"hiddenLayers\": -1", "evolution.hiddenLayers", "got -1"),
                 evo("\"epochBits\": 0", "evolution.epochBits", "got 0"),

@@ -3,6 +3,7 @@ package org.evojoint.config;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.testing.Samples;
 import org.evojoint.training.StopMeasure;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -23,7 +24,8 @@ class PaperProfileTest {
         assertThat(p.constraint()).isEqualTo(s.constraint());
         assertThat(p.limbAxis()).isEqualTo(s.limbAxis());
         assertThat(p.dataset().inputMode()).isEqualTo(InputMode.QUATERNION);
-        assertThat(p.dataset()).isEqualTo(s.dataset().toBuilder().inputMode(InputMode.QUATERNION).build());
+        assertThat(p.dataset()).isEqualTo(s.dataset().toBuilder().inputMode(InputMode.QUATERNION)
+                .target(TargetKind.CORRECTION).build());
         assertThat(p.training()).isEqualTo(TrainingConfig.builder().stopMeasure(StopMeasure.SSE_PER_PATTERN).build());
         assertThat(p.training().stopMeasure()).isEqualTo(StopMeasure.SSE_PER_PATTERN);
         assertThat(p.training().stopError()).isEqualTo(0.001);

@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import org.junit.jupiter.api.Test;
 
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.training.StopMeasure;
 
 /** A configuration's profile: the defaults of the keys a file leaves out, and nothing else. */
@@ -14,7 +15,7 @@ class ProfileTest {
     private static final String CONE = "\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 20}";
 
     @Test
-    void thePaperProfileFeedsQuaternionsStopsOnTheSsePerPatternIsDarwinianAndChangesNothingElse() {
+    void thePaperProfileIsTableOneAndChangesNothingElse() {
         RunConfig evojoint = ConfigReader.parse("{" + CONE + "}");
         RunConfig paper = ConfigReader.parse("{\"profile\": \"paper\", " + CONE + "}");
         assertThat(ConfigReader.parse("{\"profile\": \"evojoint\", " + CONE + "}")).isEqualTo(evojoint);
@@ -26,9 +27,13 @@ class ProfileTest {
         assertThat(evojoint.evolution().elitism()).isEqualTo(1);
         assertThat(paper.evolution().lamarckian()).isFalse();
         assertThat(paper.evolution().elitism()).isZero();
-        RunConfig back = paper.toBuilder().dataset(d -> d.inputMode(InputMode.SWING))
+        assertThat(evojoint.dataset().target()).isEqualTo(TargetKind.ENDPOINT);
+        assertThat(paper.dataset().target()).isEqualTo(TargetKind.CORRECTION);
+        assertThat(evojoint.evolution().maxHidden()).isEqualTo(30);
+        assertThat(paper.evolution().maxHidden()).isEqualTo(20);
+        RunConfig back = paper.toBuilder().dataset(d -> d.inputMode(InputMode.SWING).target(TargetKind.ENDPOINT))
                 .training(t -> t.stopMeasure(StopMeasure.SSE))
-                .evolution(e -> e.lamarckian(true).elitism(1)).build();
+                .evolution(e -> e.lamarckian(true).elitism(1).maxHidden(30)).build();
         assertThat(back).isEqualTo(evojoint);
     }
 

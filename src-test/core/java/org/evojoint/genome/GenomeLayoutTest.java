@@ -22,8 +22,8 @@ class GenomeLayoutTest {
     void tableOneGenomeHasEpochGeneMatrixLinksAndHiddenMarkers() {
         // N = 28 nodes; gmlp: node j (4..27) has j possible sources, 4 + 5 + ... + 27 = 372 links;
         // 20 one-bit hidden markers; a 9-bit epoch gene
-        assertThat(layout(EvolutionConfig.DEFAULT).length()).isEqualTo(9 + 372 + 20);
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        assertThat(layout(EvolutionConfig.TABLE_I).length()).isEqualTo(9 + 372 + 20);
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.connectivity(Connectivity.LAYERED);
         // layered: 4 x 20 input-hidden + 20 x 4 hidden-output
         assertThat(layout(e.build()).length()).isEqualTo(9 + 160 + 20);
@@ -50,7 +50,7 @@ class GenomeLayoutTest {
             for (Connectivity conn : Connectivity.values()) {
                 for (int k = 1; k <= 3; k++) {
                     for (int mask = 0; mask < 64; mask++) {
-                        EvolutionConfig.Builder e = EvolutionConfig.builder();
+                        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
                         e.maxHidden(h);
                         e.connectivity(conn);
                         e.activations(ALL.subList(0, k));
@@ -110,7 +110,7 @@ class GenomeLayoutTest {
 
     @Test
     void epochsDecodeToTheRangeRoundedToNearest() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder(); // min 1, max 500, 9 bits
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder(); // min 1, max 500, 9 bits
         GenomeLayout l = layout(e.build());
         // by hand: 1 + round(v * 499 / 511)
         assertThat(epochs(l, 9, 0)).isEqualTo(1);
@@ -135,7 +135,7 @@ class GenomeLayoutTest {
 
     @Test
     void epochsAreFixedWhenTheyDoNotEvolve() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.evolveEpochs(false);
         GenomeLayout l = new GenomeLayout(4, 4, e.build(), training(123));
 
@@ -144,7 +144,7 @@ class GenomeLayoutTest {
 
     @Test
     void initialStepDecodesLogarithmicallyFromOneThousandthToOne() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.evolveInitialStep(true);
         GenomeLayout l = layout(e.build());
         int at = e.build().epochBits(); // after the epoch gene
@@ -166,7 +166,7 @@ class GenomeLayoutTest {
 
     @Test
     void gainsDecodeLogarithmicallyFromAQuarterToFourPerTemplate() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.evolveEpochs(false);
         e.evolveTemplates(true);
         GenomeLayout l = layout(e.build());
@@ -182,7 +182,7 @@ class GenomeLayoutTest {
         for (int v = 0; v < 64; v++) {
             assertThat(l.gain(b.setBits(0, 6, v).build(), Activation.LOGISTIC)).isBetween(0.25, 4.0);
         }
-        assertThat(layout(EvolutionConfig.DEFAULT).gain(g.toBuilder().build(), Activation.LOGISTIC))
+        assertThat(layout(EvolutionConfig.TABLE_I).gain(g.toBuilder().build(), Activation.LOGISTIC))
                 .as("no template genes: gain 1").isEqualTo(1.0);
     }
 
@@ -228,7 +228,7 @@ class GenomeLayoutTest {
 
     @Test
     void withoutEvolvedActivationsTheMarkerBitExpressesTheConfiguredFunction() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.maxHidden(2);
         e.hiddenActivation(Activation.TANH);
         e.outputActivation(Activation.LOGISTIC);
@@ -266,7 +266,7 @@ class GenomeLayoutTest {
 
     @Test
     void fullyConnectedInitialGenomeDecodesToTheFullGmlp() {
-        GenomeLayout l = layout(EvolutionConfig.DEFAULT);
+        GenomeLayout l = layout(EvolutionConfig.TABLE_I);
 
         Topology t = Decoder.decode(l, l.random(Rng.seeded(3), 1.0)).topology();
 
@@ -287,7 +287,7 @@ class GenomeLayoutTest {
 
     @Test
     void fullyConnectedLayeredGenomeHasOnlyAdjacentLayerLinks() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.connectivity(Connectivity.LAYERED);
         GenomeLayout l = layout(e.build());
 
@@ -306,7 +306,7 @@ class GenomeLayoutTest {
         for (int h : new int[] {1, 3, 7, 20}) {
             for (Connectivity conn : Connectivity.values()) {
                 for (int layers = 1; layers <= Math.min(h, 5); layers++) {
-                    EvolutionConfig.Builder e = EvolutionConfig.builder();
+                    EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
                     e.maxHidden(h);
                     e.connectivity(conn);
                     e.hiddenLayers(layers);
@@ -341,7 +341,7 @@ class GenomeLayoutTest {
 
     @Test
     void zeroHiddenLayersLeavesTheGenomeUndivided() {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         assertThat(e.build().effectiveHiddenLayers()).isEqualTo(20);
         Topology t = Decoder.decode(layout(e.build()), layout(e.build()).random(Rng.seeded(1), 1.0)).topology();
         // every hidden node feeds the next: 20 hidden levels, then outputs feeding outputs
@@ -371,7 +371,7 @@ class GenomeLayoutTest {
     @Test
     void densityZeroGivesNoHiddenNodes() {
         for (Connectivity conn : Connectivity.values()) {
-            EvolutionConfig.Builder e = EvolutionConfig.builder();
+            EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
             e.connectivity(conn);
             GenomeLayout l = layout(e.build());
 
@@ -400,14 +400,14 @@ class GenomeLayoutTest {
         BitGenome g = BitGenome.builder(l.length()).setBits(l.stepGeneStart(), GenomeLayout.STEP_BITS, 255).build();
         assertThat(l.initialStep(g)).isCloseTo(1, within(1e-12));
 
-        GenomeLayout plain = layout(EvolutionConfig.builder().evolveEpochs(false).build());
+        GenomeLayout plain = layout(EvolutionConfig.TABLE_I.toBuilder().evolveEpochs(false).build());
         assertThat(plain.epochGeneStart()).isEqualTo(-1);
         assertThat(plain.stepGeneStart()).isEqualTo(-1);
         assertThat(plain.gainGeneStart(Activation.LOGISTIC)).isEqualTo(-1);
     }
 
     private static EvolutionConfig.Builder allOn(int hidden, List<Activation> templates) {
-        EvolutionConfig.Builder e = EvolutionConfig.builder();
+        EvolutionConfig.Builder e = EvolutionConfig.TABLE_I.toBuilder();
         e.maxHidden(hidden);
         e.evolveInitialStep(true);
         e.evolveActivations(true);
@@ -424,17 +424,17 @@ class GenomeLayoutTest {
      */
     @Test
     void theDefaultFirstGenerationIsARandomPopulationAndDensityOneIsFullyConnected() {
-        GenomeLayout l = layout(EvolutionConfig.DEFAULT);
-        Rng rng = Rng.stream(EvolutionConfig.DEFAULT.seed(), 0);
+        GenomeLayout l = layout(EvolutionConfig.TABLE_I);
+        Rng rng = Rng.stream(EvolutionConfig.TABLE_I.seed(), 0);
         java.util.Set<String> structures = new java.util.HashSet<>();
         java.util.Set<Integer> linkCounts = new java.util.HashSet<>();
-        int population = EvolutionConfig.DEFAULT.population();
+        int population = EvolutionConfig.TABLE_I.population();
         for (int i = 0; i < population; i++) {
-            BitGenome g = l.random(rng, EvolutionConfig.DEFAULT.initialDensity());
+            BitGenome g = l.random(rng, EvolutionConfig.TABLE_I.initialDensity());
             structures.add(g.toString().substring(9)); // after the 9 learn-parameter bits
             linkCounts.add(Decoder.decode(l, g).links());
         }
-        assertThat(EvolutionConfig.DEFAULT.initialDensity()).isEqualTo(0.95);
+        assertThat(EvolutionConfig.TABLE_I.initialDensity()).isEqualTo(0.95);
         assertThat(structures).hasSize(population);
         assertThat(linkCounts.size()).isGreaterThan(population / 2);
 

@@ -68,19 +68,21 @@ public record EvolutionConfig(int generations, int population, int maxHidden, Co
     /**
      * evojoint's defaults (the {@code evojoint} profile): Table I's budget and operators, with evojoint's choices
      * where the paper leaves one open or where issue 9's ablations found a better one: a dense first generation
-     * (0.95) and Lamarckian inheritance with one elite (docs/family.md). {@link #TABLE_I} is the paper's.
+     * (0.95), Lamarckian inheritance with one elite, and a genome that can express 30 hidden nodes instead of 20
+     * (the same generations, networks and epochs: docs/family.md). {@link #TABLE_I} is the paper's.
      */
-    public static final EvolutionConfig DEFAULT = new EvolutionConfig(50, 20, 20, Connectivity.GMLP, 0, true, true,
+    public static final EvolutionConfig DEFAULT = new EvolutionConfig(50, 20, 30, Connectivity.GMLP, 0, true, true,
             true, false, false, false, List.of(Activation.LOGISTIC, Activation.TANH, Activation.IDENTITY),
             Activation.LOGISTIC, Activation.IDENTITY, 0.01, 2, 1.0, 0.8, OptionalDouble.empty(), 1, true, 0.95, 1, 9,
             1);
 
     /**
-     * The {@code paper} profile's defaults: Table I's settings where it gives them, Darwinian inheritance without
-     * elitism as the paper describes its genetic algorithm, evojoint's choices elsewhere (the first generation's
-     * density among them).
+     * The {@code paper} profile's defaults: Table I's settings where it gives them (20 hidden nodes at most),
+     * Darwinian inheritance without elitism as the paper describes its genetic algorithm, evojoint's choices
+     * elsewhere (the first generation's density among them).
      */
-    public static final EvolutionConfig TABLE_I = DEFAULT.toBuilder().elitism(0).lamarckian(false).build();
+    public static final EvolutionConfig TABLE_I = DEFAULT.toBuilder().maxHidden(20).elitism(0).lamarckian(false)
+            .build();
 
     public EvolutionConfig {
         intIn("evolution.generations", generations, 1, 1_000_000);

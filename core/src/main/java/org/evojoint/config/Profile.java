@@ -2,6 +2,7 @@ package org.evojoint.config;
 
 import org.evojoint.dataset.DatasetSpec;
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.Labeled;
 import org.evojoint.training.StopMeasure;
 
@@ -16,9 +17,9 @@ public enum Profile implements Labeled {
     /** evojoint's defaults (docs/configuration.md, docs/evolution.md). */
     EVOJOINT("evojoint"),
     /**
-     * The paper's protocol as evojoint reads it, the faithful profile of docs/results.md: Table I's settings,
-     * Darwinian inheritance without elitism, the orientation fed as a quaternion, and Table I's stopping error on
-     * the SSE per pattern (SNNS's MSE).
+     * The paper's protocol as evojoint reads it, the faithful profile of docs/results.md: Table I's settings (20
+     * hidden nodes at most), Darwinian inheritance without elitism, the correction as the target, the orientation
+     * fed as a quaternion, and Table I's stopping error on the SSE per pattern (SNNS's MSE).
      */
     PAPER("paper");
 
@@ -35,7 +36,8 @@ public enum Profile implements Labeled {
 
     /** The default {@code dataset} section. */
     public DatasetSpec dataset() {
-        return this == PAPER ? DatasetSpec.DEFAULT.toBuilder().inputMode(InputMode.QUATERNION).build()
+        return this == PAPER
+                ? DatasetSpec.DEFAULT.toBuilder().inputMode(InputMode.QUATERNION).target(TargetKind.CORRECTION).build()
                 : DatasetSpec.DEFAULT;
     }
 

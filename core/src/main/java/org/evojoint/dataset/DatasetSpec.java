@@ -59,11 +59,13 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
     public static final int MAX_SPLIT = 10_000_000;
 
     /**
-     * The defaults: swing sampling, 1000/500/1000 patterns, as sampled, corrections on the input's hemisphere, no
-     * balancing, seed 1, and networks fed the swing ({@link InputMode#SWING}).
+     * The defaults (the {@code evojoint} profile's): swing sampling, 1000/500/1000 patterns, as sampled, the nearest
+     * valid limb direction as the target ({@link TargetKind#ENDPOINT}, which issue 9's ablations found the better
+     * target with Lamarckian inheritance), no balancing, seed 1, and networks fed the swing
+     * ({@link InputMode#SWING}). The {@code paper} profile's target is the correction.
      */
     public static final DatasetSpec DEFAULT = new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
-            HemisphereMode.AS_SAMPLED, TargetKind.CORRECTION, OptionalDouble.empty(), 1);
+            HemisphereMode.AS_SAMPLED, TargetKind.ENDPOINT, OptionalDouble.empty(), 1);
 
     public DatasetSpec {
         present("dataset.sampler", sampler);

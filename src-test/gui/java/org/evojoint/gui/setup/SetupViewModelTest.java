@@ -43,11 +43,13 @@ class SetupViewModelTest {
     Path tmp;
 
     @Test
-    void startsFromTableOneDefaults() {
+    void startsFromTableOneDefaultsWithEvojointsChoices() {
         SetupViewModel m = new SetupViewModel();
         assertThat(m.generationsProperty().get()).isEqualTo(50);
         assertThat(m.populationProperty().get()).isEqualTo(20);
-        assertThat(m.maxHiddenProperty().get()).isEqualTo(20);
+        assertThat(m.maxHiddenProperty().get()).isEqualTo(30);
+        assertThat(m.evolution().lamarckianProperty().get()).isTrue();
+        assertThat(m.targetProperty().get()).isEqualTo(TargetKind.ENDPOINT);
         assertThat(m.maxEpochsProperty().get()).isEqualTo(500);
         assertThat(m.stopErrorProperty().get()).isEqualTo(0.001);
         assertThat(m.validProperty().get()).isTrue();
@@ -83,7 +85,7 @@ class SetupViewModelTest {
                 new Case("dataset", "train", 0, m -> m.trainProperty().set(0)),
                 new Case("dataset", "invalidShare", 1.5, m -> m.invalidShareProperty().set(1.5)),
                 new Case("evolution", "initialDensity", 2, m -> m.initialDensityProperty().set(2)),
-                new Case("evolution", "hiddenLayers", 21, m -> m.hiddenLayersProperty().set(21)),
+                new Case("evolution", "hiddenLayers", 31, m -> m.hiddenLayersProperty().set(31)),
                 new Case("evolution", "regularizationWeight", -1, m -> m.regularizationWeightProperty().set(-1)),
                 new Case("training", "stopError", -1, m -> m.stopErrorProperty().set(-1)),
                 new Case("training", "initialStep", -1, m -> m.initialStepProperty().set(-1)));

@@ -23,6 +23,7 @@ import org.evojoint.gui.setup.SetupViewModel;
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.ConstraintConfig;
 import org.evojoint.dataset.TargetHemisphere;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.gui.common.Background;
 import org.evojoint.gui.common.UiThread;
 import org.evojoint.gui.workspace.Workspace;
@@ -251,6 +252,8 @@ class SetupPaneTest {
                 .contains("default \"input\"");
         assertThat(robot.lookup("#dataset-targetHemisphere-default").queryAs(Label.class).getText())
                 .isEqualTo("default \"input\"");
+        // a correction has a second quaternion; the default target, an endpoint, has none
+        robot.interact(() -> model.targetProperty().set(TargetKind.CORRECTION));
         robot.clickOn(sheet);
         robot.clickOn("canonical");
         assertThat(model.dataset().targetHemisphereProperty().get()).isEqualTo(TargetHemisphere.CANONICAL);
