@@ -60,8 +60,9 @@ public record PatternErrors(double[] angleDeg, double[] distance4d, double[] end
         double[][] fed = net.inputMode().trainingSet(set, net.target(), net.targetHemisphere(), net.limbAxis())
                 .inputs();
         double[][] out = net.network().forward(fed, n);
+        // applied as the file says, dead zone included, as evojoint eval applies it
         ErrorReport all = Metrics.evaluate(set, out, net.target(), net.targetHemisphere(), net.inputMode(),
-                net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG);
+                net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());
         double[] angle = new double[n], d4 = new double[n], py = new double[n];
         boolean[] valid = new boolean[n];
         double[][] in = set.inputs(), tg = set.targets();
@@ -75,7 +76,7 @@ public record PatternErrors(double[] angleDeg, double[] distance4d, double[] end
             }
             PatternSet one = PatternSet.of(pin, ptg, new boolean[] {set.valid(i)});
             ErrorReport r = Metrics.evaluate(one, pout, net.target(), net.targetHemisphere(), net.inputMode(), a,
-                    Metrics.DEFAULT_THRESHOLD_DEG);
+                    Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());
             d4[i] = r.meanDistance4d();
             py[i] = r.meanPythagorean();
             valid[i] = set.valid(i);

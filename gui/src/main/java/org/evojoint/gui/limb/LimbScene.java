@@ -95,11 +95,17 @@ public final class LimbScene {
                 valid[i] = c.valid();
             }
         }
-        // the test split's metrics exactly as evojoint eval computes and prints them
-        ErrorReport report = net != null && n > 0 ? Metrics.evaluate(net.network(), t, net.target(),
-                net.targetHemisphere(), net.inputMode(), net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG) : null;
+        // the test split's metrics exactly as evojoint eval computes and prints them, the net's dead zone applied
+        ErrorReport report = net != null && n > 0 ? testReport(net, t) : null;
         return new LimbScene(joint, label, net != null, test, ideal, network, errors, valid,
                 endpoints(dataset.train(), axis), endpoints(dataset.validation(), axis), report);
+    }
+
+    /** {@code net}'s metrics on {@code t} as {@code evojoint eval} computes them (EvalCommand), zone included. */
+    private static ErrorReport testReport(NetFile net, PatternSet t) {
+        double[][] fed = net.inputMode().trainingSet(t, net.target(), net.targetHemisphere(), net.limbAxis()).inputs();
+        return Metrics.evaluate(t, net.network().forward(fed, t.size()), net.target(), net.targetHemisphere(),
+                net.inputMode(), net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());
     }
 
     /** The patterns' orientations normalised as the CLI's correction normalises them, component-major. */
