@@ -1,6 +1,7 @@
 package org.evojoint.netfile;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -75,9 +76,13 @@ class NetFileDeadZoneTest {
     }
 
     @Test
-    void theBundledNetsReadWithoutADeadZone() {
+    void theBundledNetsCarryTheZonesTheirRunsCalibrated() {
         for (String s : new String[] {"regular-cone-20", "irregular-shoulder", "irregular-shoulder-3-layers"}) {
-            assertThat(NetFile.read(org.evojoint.testing.Samples.dir().resolve("nets").resolve(s + ".net.json")).deadZone()).as(s).isEqualTo(DeadZone.NONE);
+            NetFile net = NetFile.read(org.evojoint.testing.Samples.dir().resolve("nets").resolve(s + ".net.json"));
+            // the samples ask for "deadZone": {}: the 99.5th percentile of the valid turns, an end twice the start
+            assertThat(net.deadZone().active()).as(s).isTrue();
+            assertThat(net.deadZone().endDeg()).as(s).isCloseTo(2 * net.deadZone().startDeg(), within(1e-12));
+            assertThat(net.toJson().get("version").asInt()).as(s).isEqualTo(5);
         }
     }
 }

@@ -55,8 +55,12 @@ class SampleNetsTest {
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             JsonNode recorded = provenance.get("metrics").get(s.label());
-            JsonNode now = ErrorReportJson.of(Metrics.evaluate(net.network(), set, net.target(), net.inputMode(),
-                    net.limbAxis(), recorded.get("thresholdDeg").asDouble()));
+            // applied as the file says, its dead zone included, as the run measured it
+            double[][] fed = net.inputMode().trainingSet(set, net.target(), net.targetHemisphere(), net.limbAxis())
+                    .inputs();
+            JsonNode now = ErrorReportJson.of(Metrics.evaluate(set, net.network().forward(fed, set.size()),
+                    net.target(), net.targetHemisphere(), net.inputMode(), net.limbAxis(),
+                    recorded.get("thresholdDeg").asDouble(), net.deadZone()));
             // as text: the recorded numbers were written as shortest round-trip decimals, so equal text is equal bits
             assertThat(now.toString()).as("%s, %s split", file.getFileName(), s.label())
                     .isEqualTo(recorded.toString());
