@@ -79,6 +79,29 @@ class MeshesTest {
     }
 
     @Test
+    void aTubeSkipsRepeatedPointsAndDrawsNothingForOnePointRepeated() {
+        // a track whose limb rests, or whose corrections all end at one vertex, repeats points
+        List<Vec3> arc = SphereGeometry.arc(Vec3.X, Vec3.Y);
+        List<Vec3> repeated = new java.util.ArrayList<>();
+        for (Vec3 p : arc) {
+            repeated.add(p);
+            repeated.add(p);
+        }
+        MeshData once = new Meshes().tube(arc, false, 0.01, 6, 0.5f).build();
+        MeshData twice = new Meshes().tube(repeated, false, 0.01, 6, 0.5f).build();
+        assertThat(twice.points()).containsExactly(once.points());
+        assertThat(twice.faces()).containsExactly(once.faces());
+        assertThat(new Meshes().tube(List.of(Vec3.X, Vec3.X, Vec3.X), false, 0.01, 6, 0.5f).build().isEmpty())
+                .isTrue();
+        // a line that turns back on itself (a limb swinging out and back between two frames' endpoints)
+        MeshData back = new Meshes().tube(List.of(Vec3.X, Vec3.Y, Vec3.X, Vec3.Y), false, 0.01, 6, 0.5f).build();
+        assertThat(back.vertexCount()).isEqualTo(4 * 6);
+        for (float f : back.points()) {
+            assertThat(Float.isFinite(f)).isTrue();
+        }
+    }
+
+    @Test
     void arcsRunOnTheSphereFromTheirStartToTheirEnd() {
         Vec3 a = new Vec3(1, 2, 3).normalize(), b = new Vec3(-2, 0.5, 1).normalize();
         List<Vec3> arc = SphereGeometry.arc(a, b);

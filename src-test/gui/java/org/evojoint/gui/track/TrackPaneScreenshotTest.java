@@ -61,11 +61,13 @@ class TrackPaneScreenshotTest {
     void theLimbsAndTheirTrailsAreDrawn(FxRobot robot) {
         robot.interact(() -> pane.model().open(TrackViewModelTest.sampleTrack()));
         Track t = pane.model().trackProperty().get();
+        // a frame corrected by more than 15 degrees where the net's limb is farthest from the exact one, so that
+        // neither hides the other (a good net's limb can cover the exact one's almost entirely)
         int f = 0;
         for (int i = 60; i < t.size(); i++) {
-            if (!t.frame(i).exact().valid() && t.correctionDeg(i) > 15) {
+            if (!t.frame(i).exact().valid() && t.correctionDeg(i) > 15
+                    && (f == 0 || t.networkErrorDeg(i) > t.networkErrorDeg(f))) {
                 f = i;
-                break;
             }
         }
         int frame = f;

@@ -146,12 +146,27 @@ public final class Meshes {
 
     /**
      * A tube of radius {@code radius} with {@code sides} sides along the polyline {@code line}, closed back to its
-     * first point when {@code closed}: {@code sides} vertices per point, two faces per side per segment.
+     * first point when {@code closed}: {@code sides} vertices per point, two faces per side per segment. Repeated
+     * points (a limb that rests for some frames, or corrections that all end at one vertex of a polygon) are
+     * dropped, as a zero-length segment has no direction; a line that is one point repeated draws nothing.
      */
-    public Meshes tube(List<Vec3> line, boolean closed, double radius, int sides, float u) {
+    public Meshes tube(List<Vec3> given, boolean closed, double radius, int sides, float u) {
+        if (given.size() < 2 || sides < 3) {
+            throw new IllegalArgumentException("a tube needs 2 points and 3 sides, got " + given.size() + " and "
+                    + sides);
+        }
+        List<Vec3> line = new java.util.ArrayList<>(given.size());
+        for (Vec3 p : given) {
+            if (line.isEmpty() || !p.equals(line.get(line.size() - 1))) {
+                line.add(p);
+            }
+        }
+        if (closed && line.size() > 1 && line.get(0).equals(line.get(line.size() - 1))) {
+            line.remove(line.size() - 1);
+        }
         int n = line.size();
-        if (n < 2 || sides < 3) {
-            throw new IllegalArgumentException("a tube needs 2 points and 3 sides, got " + n + " and " + sides);
+        if (n < 2) {
+            return this;
         }
         int t = color(u);
         int first = np / 3;
@@ -159,7 +174,11 @@ public final class Meshes {
             Vec3 p = line.get(i);
             Vec3 prev = line.get(i > 0 ? i - 1 : closed ? n - 1 : i);
             Vec3 next = line.get(i < n - 1 ? i + 1 : closed ? 0 : i);
-            Vec3 tangent = next.minus(prev).normalize();
+            Vec3 chord = next.minus(prev);
+            if (chord.norm() == 0) { // a line that turns back on itself (A, B, A): the segment's own direction
+                chord = next.equals(p) ? p.minus(prev) : next.minus(p);
+            }
+            Vec3 tangent = chord.normalize();
             Vec3 radial = p.minus(tangent.times(p.dot(tangent))).normalize();
             Vec3 other = tangent.cross(radial);
             for (int k = 0; k < sides; k++) {
