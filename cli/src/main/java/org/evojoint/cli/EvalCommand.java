@@ -122,10 +122,7 @@ final class EvalCommand implements Callable<Integer> {
         for (Split s : Split.values()) {
             PatternSet set = dataset.split(s);
             if (!set.isEmpty()) {
-                // the network is fed as its input mode says: the inputs, or their swings
-                double[][] fed = nf.inputMode().trainingSet(set, nf.target(), nf.targetHemisphere(), nf.limbAxis())
-                        .inputs();
-                double[][] o = nf.network().forward(fed, set.size());
+                double[][] o = nf.outputs(set);
                 outputs.put(s, o);
                 reports.put(s, Metrics.evaluate(set, o, nf.target(), nf.targetHemisphere(), nf.inputMode(),
                         nf.limbAxis(), thresholdDeg, nf.deadZone()));

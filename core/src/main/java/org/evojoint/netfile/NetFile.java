@@ -20,6 +20,7 @@ import org.evojoint.config.ConstraintConfig;
 import org.evojoint.constraint.Joint;
 import org.evojoint.constraint.Limb;
 import org.evojoint.dataset.InputMode;
+import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.io.AtomicFiles;
@@ -125,6 +126,15 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
     public NetFile(Network network, TargetKind target, TargetHemisphere targetHemisphere, InputMode inputMode,
                    Vec3 limbAxis, ConstraintConfig constraint, ObjectNode provenance) {
         this(network, target, targetHemisphere, inputMode, limbAxis, constraint, provenance, DeadZone.NONE);
+    }
+
+    /**
+     * The network's raw outputs for the patterns of {@code set}, component-major, the network fed as its input mode
+     * says (the inputs, or their swings): what evaluating or applying the net starts from, before any dead zone.
+     */
+    public double[][] outputs(PatternSet set) {
+        double[][] fed = inputMode.trainingSet(set, target, targetHemisphere, limbAxis).inputs();
+        return network.forward(fed, set.size());
     }
 
     /** The same net with the dead zone {@code zone} (replacing any it had). */

@@ -57,9 +57,7 @@ public record PatternErrors(double[] angleDeg, double[] distance4d, double[] end
     /** The errors of {@code net} on {@code set}, positions measured from the constraint centre {@code center}. */
     public static PatternErrors of(NetFile net, PatternSet set, Vec3 center) {
         int n = set.size();
-        double[][] fed = net.inputMode().trainingSet(set, net.target(), net.targetHemisphere(), net.limbAxis())
-                .inputs();
-        double[][] out = net.network().forward(fed, n);
+        double[][] out = net.outputs(set);
         // applied as the file says, dead zone included, as evojoint eval applies it
         ErrorReport all = Metrics.evaluate(set, out, net.target(), net.targetHemisphere(), net.inputMode(),
                 net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());

@@ -74,9 +74,7 @@ public record ValidPoses(int validTest, int validCalibration, boolean zoneCalibr
             calibration = ownCalibration(net, config, data.validation());
         }
         PatternSet test = data.test();
-        double[][] fed = raw.inputMode().trainingSet(test, raw.target(), raw.targetHemisphere(), raw.limbAxis())
-                .inputs();
-        double[][] out = raw.network().forward(fed, test.size());
+        double[][] out = raw.outputs(test);
         BoundaryJump jump = BoundaryJump.measure(new NetworkCorrector(raw.withDeadZone(zone)),
                 BoundaryJump.DEFAULT_DRAWS, BoundaryJump.DEFAULT_DELTA_DEG, JUMP_SEED);
         int validTest = test.size() - test.invalidCount();

@@ -103,8 +103,7 @@ public final class LimbScene {
 
     /** {@code net}'s metrics on {@code t} as {@code evojoint eval} computes them (EvalCommand), zone included. */
     private static ErrorReport testReport(NetFile net, PatternSet t) {
-        double[][] fed = net.inputMode().trainingSet(t, net.target(), net.targetHemisphere(), net.limbAxis()).inputs();
-        return Metrics.evaluate(t, net.network().forward(fed, t.size()), net.target(), net.targetHemisphere(),
+        return Metrics.evaluate(t, net.outputs(t), net.target(), net.targetHemisphere(),
                 net.inputMode(), net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());
     }
 
