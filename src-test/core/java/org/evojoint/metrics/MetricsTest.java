@@ -155,11 +155,48 @@ class MetricsTest {
                 // theta (a twist too) unless the two directions lie on one great circle through u
                 assertThat(r.meanAngularDeg()).as("%s", kind).isGreaterThanOrEqualTo(thetaDeg - 1e-9);
                 assertThat(r.meanPythagoreanRaw()).as("%s", kind).isCloseTo(chord, within(1e-12));
-                assertThat(r.meanDistance4d()).as("%s", kind).isCloseTo(chord, within(1e-12));
-                continue;
+            } else {
+                assertThat(r.meanAngularDeg()).as("%s", kind).isCloseTo(thetaDeg, within(1e-9));
+                assertThat(r.maxAngularDeg()).as("%s", kind).isCloseTo(thetaDeg, within(1e-9));
             }
-            assertThat(r.meanAngularDeg()).as("%s", kind).isCloseTo(thetaDeg, within(1e-9));
-            assertThat(r.maxAngularDeg()).as("%s", kind).isCloseTo(thetaDeg, within(1e-9));
+            // for every target the 4-D distance is between orientations (or corrections) of unit length:
+            // 2 sin(angle / 4) of the geodesic angle between them
+            assertThat(r.maxDistance4d()).as("%s", kind)
+                    .isCloseTo(2 * Math.sin(Math.toRadians(r.maxAngularDeg()) / 4), within(1e-9));
+        }
+    }
+
+    /**
+     * The 4-D distance means the same for every target: an endpoint net's direction {@code b^} and a correction
+     * net's output {@code between(u, b^)}, the same correction, are equally far from the exact one.
+     */
+    @ParameterizedTest
+    @ValueSource(doubles = {0, 3, 40, 150})
+    void theFourDDistanceOfAnEndpointOutputIsThatOfTheSameCorrection(double offDeg) {
+        PatternSet ends = patterns(TargetKind.ENDPOINT), corrections = patterns(TargetKind.CORRECTION);
+        double[][] dirs = outputs(ends, (i, s) -> {
+            Vec3 b = direction(s.target(i));
+            Vec3 d = rot(rot(b, 11 * i).rotate(b.anyPerpendicular()), offDeg).rotate(b);
+            return new Quaternion(0.2, 1.5 * d.x(), 1.5 * d.y(), 1.5 * d.z()); // w ignored, length 1.5
+        });
+        double[][] ks = outputs(corrections, (i, s) -> {
+            Vec3 u = s.input(i).rotate(AXIS);
+            Vec3 d = new Vec3(dirs[1][i], dirs[2][i], dirs[3][i]).normalize();
+            return Quaternion.between(u, d).times(1.5);
+        });
+
+        ErrorReport e = evaluate(ends, dirs, TargetKind.ENDPOINT), c = evaluate(corrections, ks, TargetKind.CORRECTION);
+
+        assertThat(e.meanDistance4d()).isCloseTo(c.meanDistance4d(), within(1e-12));
+        assertThat(e.maxDistance4d()).isCloseTo(c.maxDistance4d(), within(1e-12));
+        assertThat(e.meanDistance4dRaw()).isCloseTo(c.meanDistance4dRaw(), within(1e-12));
+        assertThat(e.meanAngularDeg()).isCloseTo(c.meanAngularDeg(), within(1e-9));
+        assertThat(e.meanPythagorean()).isCloseTo(c.meanPythagorean(), within(1e-12));
+        if (offDeg == 0) {
+            assertThat(e.maxDistance4d()).isCloseTo(0, within(1e-12));
+            assertThat(e.meanDistance4dRaw()).isCloseTo(0.5, within(1e-12)); // |1.5 k - k|
+        } else {
+            assertThat(e.meanDistance4d()).isGreaterThan(2 * Math.sin(Math.toRadians(offDeg) / 4) - 1e-12);
         }
     }
 
@@ -261,7 +298,7 @@ class MetricsTest {
     }
 
     @Test
-    void anEndpointOutputsLengthAndWShowOnlyInTheRawMeasures() {
+    void anEndpointOutputsLengthShowsOnlyInTheRawMeasuresAndItsWOnlyInSse() {
         PatternSet set = patterns(TargetKind.ENDPOINT);
         ErrorReport exact = evaluate(set, set.targets(), TargetKind.ENDPOINT);
         // (0.3, 2 b): the direction is b, the raw endpoint 2 b is 1 off, the raw output sqrt(0.09 + 1) off (0, b)
@@ -271,7 +308,7 @@ class MetricsTest {
         assertThat(scaled.meanPythagorean()).isCloseTo(exact.meanPythagorean(), within(EPS));
         assertThat(scaled.meanDistance4d()).isCloseTo(0, within(EPS));
         assertThat(scaled.meanPythagoreanRaw()).isCloseTo(1, within(EPS));
-        assertThat(scaled.meanDistance4dRaw()).isCloseTo(Math.sqrt(1.09), within(EPS));
+        assertThat(scaled.meanDistance4dRaw()).isCloseTo(1, within(EPS)); // the exact correction at length 2
         assertThat(scaled.sse()).isCloseTo(6 * 1.09, within(EPS));
         assertThat(scaled.confusion()).isEqualTo(exact.confusion());
     }

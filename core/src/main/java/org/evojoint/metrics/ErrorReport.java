@@ -14,11 +14,15 @@ package org.evojoint.metrics;
  *                          limb by {@code |output|^2}; for target {@code endpoint} the output's {@code (x, y, z)}
  *                          is the endpoint)
  * @param maxPythagoreanRaw its maximum
- * @param meanDistance4d    mean 4-D distance {@code min(|o - t|, |o + t|)} between the unit output {@code o} and
- *                          the target {@code t} (the paper's Fig. 5); for target {@code endpoint} the plain
- *                          {@code |(0, b^) - (0, b)|}, a direction having no second quaternion
+ * @param meanDistance4d    mean 4-D distance {@code min(|k - c|, |k + c|)} between the network's correction
+ *                          {@code k} and the exact correction {@code c} (the paper's Fig. 5), equally the distance
+ *                          between the network-corrected and the ideal orientations: for target {@code correction}
+ *                          the unit output and its target, for {@code corrected} the unit output and its target
+ *                          (corrected orientations), for {@code endpoint} {@code between(u, b^)} and
+ *                          {@code between(u, b)}
  * @param maxDistance4d     its maximum
- * @param meanDistance4dRaw the same for the output as it is
+ * @param meanDistance4dRaw the same with the output as it is: for target {@code endpoint} the network's correction
+ *                          scaled by the length of the output's {@code (x, y, z)}
  * @param maxDistance4dRaw  its maximum
  * @param thresholdDeg      the turn above which the network counts as correcting (classifying invalid)
  * @param confusion         the validity confusion counts at that threshold

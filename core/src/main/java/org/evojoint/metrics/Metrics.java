@@ -31,7 +31,10 @@ import org.evojoint.quaternion.Vec3;
  *       corresponding neural network output" of the paper's Fig. 5): {@code min(|o - t|, |o + t|)}, the
  *       Euclidean distance in R^4 between the output {@code o} and the target {@code t} it was trained on
  *       (the one SSE compares with), taken to the nearer of {@code t} and {@code -t}, which are the same
- *       rotation. Raw: {@code o} as it is; normalised: {@code o} made unit as above.</li>
+ *       rotation. Raw: {@code o} as it is; normalised: {@code o} made unit as above. For target
+ *       {@code correction} that compares the network's correction with the exact one, for {@code corrected} the
+ *       network-corrected orientation with the ideal one; both are the same distance, right-multiplying by a
+ *       unit {@code q} keeping distances, and so is the one of target {@code endpoint} below.</li>
  *   <li>Angular error: the geodesic angle between those two orientations, in degrees.</li>
  *   <li>Validity: the network classifies a pattern invalid when its correction turns by more than the
  *       threshold: the rotation angle of {@code o} (target {@code correction}), or the angle between {@code o}
@@ -40,11 +43,12 @@ import org.evojoint.quaternion.Vec3;
  *       (normalised; a zero or non-finite one counts as the limb's own direction {@code u}, that is the
  *       identity), its {@code w} is ignored; the correction is {@code between(u, b^)} with {@code u = p a p*}
  *       for the network input {@code p} ({@link #unitOutput}, {@link #endpointCorrection}), and the ideal
- *       corrected orientation is {@code between(u, b) q}. The measures on the raw output compare it with the
- *       target {@code (0, b)} it was trained on: the raw Pythagorean error is {@code |(o.x, o.y, o.z) - b|}, the
- *       4-D distances are {@code |o - (0, b)|} (raw) and {@code |(0, b^) - (0, b)|} (normalised), with no
- *       nearer-of-two: {@code -b} is another direction. The turn is the angle between {@code u} and
- *       {@code b^}.</li>
+ *       corrected orientation is {@code between(u, b) q}. The raw Pythagorean error compares the raw output
+ *       with the target {@code (0, b)} it was trained on: {@code |(o.x, o.y, o.z) - b|}. The 4-D distance
+ *       compares corrections, as for the other targets: {@code between(u, b^)} with the exact
+ *       {@code between(u, b)} (normalised), or the former scaled by {@code |(o.x, o.y, o.z)|} (raw, so that a
+ *       direction of the wrong length shows; {@code w} shows only in SSE). The turn is the angle between
+ *       {@code u} and {@code b^}.</li>
  *   <li>Input mode ({@link InputMode}): in swing mode the network is fed the swing {@code s} of each input
  *       {@code q}; its correction {@code k} ({@code o}, or {@code o s*} for target {@code corrected}) is applied
  *       to {@code q} itself and compared with {@code q}'s own target. SSE then compares the outputs with the
@@ -168,7 +172,7 @@ public final class Metrics {
         double sumPyRaw = 0, maxPyRaw = 0, sumD4 = 0, maxD4 = 0, sumD4Raw = 0, maxD4Raw = 0;
         long tp = 0, fp = 0, tn = 0, fn = 0;
         double[] net = new double[4], ideal = new double[4], o = new double[4], raw = new double[4];
-        double[] rawNet = new double[4];
+        double[] rawNet = new double[4], kNet = new double[4];
         double[] eNet = new double[3], eIdeal = new double[3], eRaw = new double[3];
         for (int i = 0; i < n; i++) {
             for (int c = 0; c < 4; c++) {
@@ -185,17 +189,28 @@ public final class Metrics {
                 zoned(zone, o, raw, sw, sx, sy, sz, limbAxis, target);
             }
             boolean endpoint = target == TargetKind.ENDPOINT;
-            double d4Raw = endpoint ? distance4dDirect(raw, ft, i) : distance4d(raw, ft[0][i], ft[1][i], ft[2][i],
-                    ft[3][i]);
-            double d4 = endpoint ? distance4dDirect(o, ft, i) : distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
+            double d4, d4Raw;
             networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, limbAxis, target, net);
             if (target == TargetKind.CORRECTION) {
+                d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
+                d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
                 QuaternionArrays.multiply(tg[0][i], tg[1][i], tg[2][i], tg[3][i], qw, qx, qy, qz, ideal, 0);
             } else if (endpoint) { // between(u, b) q, the arithmetic of the exact correction
                 QuaternionArrays.rotate(qw, qx, qy, qz, limbAxis.x(), limbAxis.y(), limbAxis.z(), eIdeal, 0);
                 QuaternionArrays.between(eIdeal[0], eIdeal[1], eIdeal[2], tg[1][i], tg[2][i], tg[3][i], ideal, 0);
+                // the 4-D distances compare corrections, as for the other targets: the network's between(u, b^)
+                // (raw: at the length of the output's direction) with the exact between(u, b)
+                endpointCorrection(o, sw, sx, sy, sz, limbAxis, kNet);
+                d4 = distance4d(kNet, ideal[0], ideal[1], ideal[2], ideal[3]);
+                double len = Math.sqrt(raw[1] * raw[1] + raw[2] * raw[2] + raw[3] * raw[3]);
+                for (int c = 0; c < 4; c++) {
+                    kNet[c] *= len;
+                }
+                d4Raw = distance4d(kNet, ideal[0], ideal[1], ideal[2], ideal[3]);
                 QuaternionArrays.multiply(ideal[0], ideal[1], ideal[2], ideal[3], qw, qx, qy, qz, ideal, 0);
             } else {
+                d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
+                d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
                 for (int c = 0; c < 4; c++) {
                     ideal[c] = tg[c][i];
                 }
@@ -332,12 +347,6 @@ public final class Metrics {
         double mw = o[0] - tw, mx = o[1] - tx, my = o[2] - ty, mz = o[3] - tz;
         double pw = o[0] + tw, px = o[1] + tx, py = o[2] + ty, pz = o[3] + tz;
         return Math.sqrt(Math.min(mw * mw + mx * mx + my * my + mz * mz, pw * pw + px * px + py * py + pz * pz));
-    }
-
-    /** {@code |o - t_i|}: the plain 4-D distance from {@code o[0..3]} to the {@code i}-th of {@code t[c][i]}. */
-    private static double distance4dDirect(double[] o, double[][] t, int i) {
-        double dw = o[0] - t[0][i], dx = o[1] - t[1][i], dy = o[2] - t[2][i], dz = o[3] - t[3][i];
-        return Math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
     }
 
     /**

@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.io.InputFileException;
+import org.evojoint.metrics.ErrorReport;
 
 /**
  * What the report takes from a complete cell's {@code summary.json}: the best network's size and its figures on
@@ -17,7 +18,8 @@ import org.evojoint.io.InputFileException;
  * @param epochBudget        the epochs its genome allowed
  * @param testMse            test MSE
  * @param testEndpoint       test mean endpoint ("Pythagorean") error, output normalised
- * @param testDistance4d     test mean 4-D quaternion distance, output normalised
+ * @param testDistance4d     test mean 4-D quaternion distance, output normalised (for an endpoint run measured
+ *                           again by the report, {@link #withDistances4d})
  * @param testEndpointRaw    the endpoint error with the output as it is
  * @param testDistance4dRaw  the 4-D distance with the output as it is
  * @param testAccuracy       the test split's validity accuracy
@@ -44,6 +46,16 @@ public record CellSummary(int generations, int hidden, int links, int epochs, in
                 number(test.path("confusion"), "metrics.test.confusion.accuracy", file),
                 number(train, "metrics.train.meanPythagorean", file),
                 longValue(s, "evolutionSeed", file), longValue(s, "datasetSeed", file));
+    }
+
+    /**
+     * These figures with the test split's 4-D distances (normalised and raw) taken from {@code test}, the test
+     * split measured again ({@link SweepResults}: an endpoint run's summary may record an older definition).
+     */
+    CellSummary withDistances4d(ErrorReport test) {
+        return new CellSummary(generations, hidden, links, epochs, epochBudget, testMse, testEndpoint,
+                test.meanDistance4d(), testEndpointRaw, test.meanDistance4dRaw(), testAccuracy, trainEndpoint,
+                evolutionSeed, datasetSeed);
     }
 
     private static JsonNode field(JsonNode o, String key, Path file) {

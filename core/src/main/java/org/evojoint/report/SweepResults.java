@@ -12,10 +12,16 @@ import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.TargetKind;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.io.InputFileException;
 import org.evojoint.io.InvalidValueException;
 import org.evojoint.io.Json;
+import org.evojoint.metrics.ErrorReport;
+import org.evojoint.metrics.Metrics;
+import org.evojoint.netfile.NetFile;
 
 /**
  * The complete cells of a sweep directory (docs/sweeps.md), read from {@code sweep.json}, {@code cells.json} and
@@ -239,9 +245,26 @@ public record SweepResults(Path dir, String name, String description, List<Strin
                 || summary.generations() != config.evolution().generations()) {
             return null; // the summary of an earlier run of this directory: the cell is being run again
         }
+        if (config.dataset().target() == TargetKind.ENDPOINT) {
+            summary = summary.withDistances4d(remeasuredTest(run, config));
+        }
         int combination = e.path("combination").asInt();
         return new CellResult(id, e.path("index").asInt(i), combination, e.path("repeat").asInt(), vs,
                 picks(vary, combination), dataSeed, evoSeed, run, config, summary);
+    }
+
+    /**
+     * The test split's measures of an {@code endpoint} run's best net, measured again on its dataset generated from
+     * {@code config} (with the net's dead zone, as the run measured them). Summaries written before the 4-D distance
+     * compared corrections for every target record, for this target, the distance to the target {@code (0, b)},
+     * which equals the endpoint error; measured again, the 4-D column of a study means the same for every cell,
+     * whichever version wrote it ({@link Metrics}).
+     */
+    private static ErrorReport remeasuredTest(Path run, RunConfig config) {
+        NetFile net = NetFile.read(run.resolve(EvolutionRun.BEST_NET));
+        PatternSet test = DatasetGenerator.generate(config.joint(), config.dataset()).test();
+        return Metrics.evaluate(test, net.outputs(test), net.target(), net.targetHemisphere(), net.inputMode(),
+                net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());
     }
 
     /** Which value of each entry combination {@code c} takes: nested loops, the last entry changing fastest. */
