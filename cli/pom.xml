@@ -57,11 +57,12 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
       </resource>
-      <!-- the regular sample and the irregular sample's net, for 'evojoint bench' wherever it runs -->
+      <!-- the regular sample (as bundled and in the paper's profile) and the irregular sample's net, for 'evojoint bench' wherever it runs -->
       <resource>
         <directory>${project.basedir}/../samples</directory>
         <includes>
           <include>regular-cone-20.json</include>
+          <include>paper/table3-regular.json</include>
           <include>nets/irregular-shoulder.net.json</include>
         </includes>
         <targetPath>org/evojoint/cli/samples</targetPath>

@@ -4,6 +4,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
 
+import org.evojoint.config.ConfigReader;
+import org.evojoint.config.EvolutionConfig;
+import org.evojoint.config.RunConfig;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
 import org.junit.jupiter.api.Test;
@@ -60,5 +63,24 @@ class CliBenchTest {
         assertThat(r.exitCode()).isEqualTo(ExitCodes.USAGE);
         assertThat(r.err()).contains("--only takes training, batch, query, evolution, got 'latency'");
         assertThat(r.out()).isEmpty();
+    }
+
+    /** Part (d) evolves the regular sample twice: in the paper's profile (the target's) and as bundled. */
+    @Test
+    void theEvolutionPartsConfigurationsAreTheRegularSampleInBothProfiles() {
+        RunConfig paper = ConfigReader.parse(BenchCommand.resource(BenchCommand.PAPER_REGULAR));
+        RunConfig bundled = ConfigReader.parse(BenchCommand.resource(BenchCommand.REGULAR));
+
+        assertThat(paper.constraint()).isEqualTo(bundled.constraint());
+        assertThat(paper.limbAxis()).isEqualTo(bundled.limbAxis());
+        assertThat(paper.evolution()).isEqualTo(EvolutionConfig.TABLE_I);
+        assertThat(bundled.evolution()).isEqualTo(EvolutionConfig.DEFAULT);
+        for (RunConfig c : new RunConfig[] {paper, bundled}) { // Table I's budget in both
+            assertThat(c.evolution().generations()).isEqualTo(50);
+            assertThat(c.evolution().population()).isEqualTo(20);
+            assertThat(c.dataset().train()).isEqualTo(1000);
+        }
+        assertThat(paper.evolution().maxHidden()).isEqualTo(20);
+        assertThat(bundled.evolution().maxHidden()).isEqualTo(30);
     }
 }

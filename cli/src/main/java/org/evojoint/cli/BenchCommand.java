@@ -45,11 +45,13 @@ import picocli.CommandLine.Model.CommandSpec;
             + "against the exact correction of its constraint on the same orientations, uniform random rotations and "
             + "swings; (c) single-query latency of the network, the full 4-20-4 GMLP and a layered 4-20-4 against the "
             + "exact correction (and, for reference, exact corrections of star polygons of 8, 32 and 64 vertices); "
-            + "and (d) the wall time of the Table I evolution on the regular 20-degree sample, all cores. The network "
-            + "is the bundled irregular sample's Table I GMLP unless --net names another.",
+            + "and (d) the wall time of the Table I evolution on the regular 20-degree sample, all cores, in the "
+            + "paper's profile (samples/paper/table3-regular.json, the target's) and in evojoint's (the sample as "
+            + "bundled: its nets have up to 30 hidden nodes, no target). The network is the bundled irregular "
+            + "sample's unless --net names another.",
             "Targets: (a) >= 2.0e9 CUPS; (b) >= 1e7 network corrections/s and >= 4 times the exact correction's "
             + "rate; (c) a GMLP query no slower than the exact correction, the layered one at most half of it; "
-            + "(d) <= 60 s. Ratios come from one run, side by side: compare them rather than absolute figures "
+            + "(d) <= 60 s in the paper's profile. Ratios come from one run, side by side: compare them rather than absolute figures "
             + "across runs."})
 final class BenchCommand implements Callable<Integer> {
 
@@ -72,7 +74,12 @@ final class BenchCommand implements Callable<Integer> {
     static final double BATCH_TARGET_PER_S = 1e7, BATCH_TARGET_RATIO = 4;
     /** Latency targets, as ratios to the exact correction's: a GMLP query, and a layered network's. */
     static final double GMLP_TARGET_RATIO = 1, LAYERED_TARGET_RATIO = 0.5;
-    /** The default network: the irregular sample's Table I GMLP, bundled with the tool. */
+    /**
+     * The evolution part's configurations: the regular sample in the paper's profile (Table I, which the target
+     * was set for) and as bundled, in evojoint's profile (the same budget; larger networks).
+     */
+    static final String PAPER_REGULAR = "samples/paper/table3-regular.json", REGULAR = "samples/regular-cone-20.json";
+    /** The default network: the irregular sample's, bundled with the tool. */
     static final String SAMPLE_NET = "samples/nets/irregular-shoulder.net.json";
 
     @Spec
@@ -135,8 +142,11 @@ final class BenchCommand implements Callable<Integer> {
             query(out, result.putObject("query"), subject);
         }
         if (parts.contains("evolution")) {
-            progress(err, "Table I evolution on the regular 20-degree sample (50 generations x 20)...");
-            evolution(out, result.putObject("evolution"));
+            progress(err, "Table I evolution on the regular 20-degree sample (50 generations x 20), paper profile...");
+            ObjectNode paper = result.putObject("evolution");
+            evolution(out, paper, PAPER_REGULAR, "paper profile", true);
+            progress(err, "the same sample in evojoint's profile...");
+            evolution(out, paper.putObject("evojointProfile"), REGULAR, "evojoint profile", false);
         }
         if (json) {
             out.print(Json.write(result));
@@ -249,8 +259,13 @@ final class BenchCommand implements Callable<Integer> {
         return Network.of(t, WeightInit.initialize(t, WeightInit.UNIFORM, 0.3, Rng.seeded(5)));
     }
 
-    private void evolution(PrintWriter out, ObjectNode o) throws IOException, InterruptedException {
-        RunConfig rc = ConfigReader.parse(resource("samples/regular-cone-20.json"));
+    /**
+     * Evolves the bundled configuration {@code sample} on all cores and reports its wall time into {@code o} (and,
+     * unless JSON, as line (d), against the target when {@code targeted}).
+     */
+    private void evolution(PrintWriter out, ObjectNode o, String sample, String profile, boolean targeted)
+            throws IOException, InterruptedException {
+        RunConfig rc = ConfigReader.parse(resource(sample));
         Path dir = Files.createTempDirectory("evojoint-bench");
         try {
             long t0 = System.nanoTime();
@@ -260,15 +275,22 @@ final class BenchCommand implements Callable<Integer> {
             }
             double seconds = (System.nanoTime() - t0) / 1e9;
             double pyth = result.metrics().get(Split.TEST).meanPythagorean();
+            o.put("config", sample);
             o.put("seconds", seconds);
             o.put("threads", Runtime.getRuntime().availableProcessors());
             o.put("testMeanPythagorean", pyth);
-            o.put("target", EVOLUTION_TARGET_S);
+            o.put("hidden", result.hidden());
+            o.put("links", result.links());
+            if (targeted) {
+                o.put("target", EVOLUTION_TARGET_S);
+            }
             if (!json) {
-                out.printf(Locale.ROOT, "(d) Table I evolution, regular 20-degree sample, %d threads: %.1f s   target <= %.0f s  %s"
-                                + "   (best net's mean Pythagorean test error %.4f)%n",
-                        Runtime.getRuntime().availableProcessors(), seconds, EVOLUTION_TARGET_S,
-                        verdict(seconds <= EVOLUTION_TARGET_S), pyth);
+                String verdict = targeted ? String.format(Locale.ROOT, "   target <= %.0f s  %s", EVOLUTION_TARGET_S,
+                        verdict(seconds <= EVOLUTION_TARGET_S)) : "   (no target)";
+                out.printf(Locale.ROOT, "(d) Table I evolution, regular 20-degree sample, %s, %d threads: %.1f s%s"
+                                + "   (best net: %d hidden nodes, %d links, mean Pythagorean test error %.4f)%n",
+                        profile, Runtime.getRuntime().availableProcessors(), seconds, verdict, result.hidden(),
+                        result.links(), pyth);
             }
         } finally {
             deleteTree(dir);
@@ -281,7 +303,7 @@ final class BenchCommand implements Callable<Integer> {
         return Network.of(top, WeightInit.initialize(top, WeightInit.UNIFORM, 0.3, Rng.seeded(5)));
     }
 
-    private static String resource(String name) {
+    static String resource(String name) {
         try (InputStream in = BenchCommand.class.getResourceAsStream(name)) {
             if (in == null) {
                 throw new IllegalStateException("missing bundled resource " + name);

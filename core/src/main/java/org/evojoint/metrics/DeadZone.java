@@ -101,11 +101,14 @@ public record DeadZone(double startDeg, double endDeg) {
             return;
         }
         if (target == TargetKind.CORRECTION) {
-            applyToCorrection(o);
+            zoneCorrection(o);
             return;
         }
         double[] k = new double[4];
         if (target == TargetKind.ENDPOINT) {
+            if (endpointDecided(o, pw, px, py, pz, limbAxis)) {
+                return;
+            }
             Metrics.endpointCorrection(o, pw, px, py, pz, limbAxis, k);
         } else {
             QuaternionArrays.multiply(o[0], o[1], o[2], o[3], pw, -px, -py, -pz, k, 0); // k = o p*
@@ -123,6 +126,64 @@ public record DeadZone(double startDeg, double endDeg) {
         } else {
             QuaternionArrays.multiply(k[0], k[1], k[2], k[3], pw, px, py, pz, o, 0);
         }
+    }
+
+    /*
+     * Shortcuts for the poses clear of the ramp. The ramp's decisions take atan2, and an endpoint net's correction
+     * between(u, b^) atan2, sin and cos (neither atan2 nor the arithmetic of the exact correction can be avoided
+     * on the ramp): most of a zoned net's cost in batch correction, where almost every pose is either beyond the
+     * zone's end (invalid) or within its start (valid). A turn's cosine tells the same without them: a turn is at
+     * least `end` exactly when its cosine is at most cos(end). The margin, far above the rounding of either test,
+     * leaves every pose near a threshold to the exact test, so that each shortcut gives what the full path gives,
+     * bit for bit (it computes the same result by the same operations, or leaves the output as the full path does).
+     */
+    private static final double MARGIN = 1e-9;
+
+    /**
+     * {@link #applyToCorrection} without its turn, and without {@code atan2} where the correction is clear of the
+     * ramp: the turn {@code 2 atan2(|v|, |w|)} of {@code k} is at least {@code t} exactly when
+     * {@code w^2 <= cos^2(t / 2) |k|^2}.
+     */
+    private void zoneCorrection(double[] k) {
+        double ww = k[0] * k[0], kk = ww + k[1] * k[1] + k[2] * k[2] + k[3] * k[3];
+        double ce = Math.cos(Math.toRadians(endDeg) / 2), cs = Math.cos(Math.toRadians(startDeg) / 2);
+        if (ww < ce * ce * kk * (1 - MARGIN)) {
+            return; // beyond the end: unchanged
+        }
+        if (ww > cs * cs * kk * (1 + MARGIN)) { // within the start: the identity on k's side, as applyToCorrection
+            k[0] = k[0] < 0 ? -1 : 1;
+            k[1] = 0;
+            k[2] = 0;
+            k[3] = 0;
+            return;
+        }
+        applyToCorrection(k);
+    }
+
+    /**
+     * For an endpoint net's unit output {@code o}, fed {@code p}: whether the pose is clear of the ramp, and if so
+     * the output made what the full path makes of it (left as it is beyond the end; within the start, the
+     * direction turned by the identity, {@code (0, 1 u 1*)}, by the full path's own rotation). The turn of
+     * {@code between(u, b^)} is the angle between {@code u} and {@code b^}.
+     */
+    private boolean endpointDecided(double[] o, double pw, double px, double py, double pz, Vec3 limbAxis) {
+        double[] u = new double[3];
+        QuaternionArrays.rotate(pw, px, py, pz, limbAxis.x(), limbAxis.y(), limbAxis.z(), u, 0);
+        double nu = Math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        double nb = Math.sqrt(o[1] * o[1] + o[2] * o[2] + o[3] * o[3]);
+        if (!(nu > 0) || !(nb > 0) || !Double.isFinite(nu * nb)) {
+            return false;
+        }
+        double cos = (u[0] * o[1] + u[1] * o[2] + u[2] * o[3]) / (nu * nb);
+        if (cos < Math.cos(Math.toRadians(endDeg)) - MARGIN) {
+            return true; // beyond the end: unchanged
+        }
+        if (cos > Math.cos(Math.toRadians(startDeg)) + MARGIN) {
+            o[0] = 0;
+            QuaternionArrays.rotate(1, 0, 0, 0, u[0], u[1], u[2], o, 1);
+            return true;
+        }
+        return false;
     }
 
     /**
