@@ -39,7 +39,7 @@ class CliFamilyReportTest {
         report = tmp.resolve("report");
         CliRun r = CliRun.of("report", sweep, "--out", report, "--fig5-cells", "0");
         assertThat(r.exitCode()).as(r.err()).isZero();
-        assertThat(r.out()).startsWith("report of 12 of 12 cells: 5 tables, 2 figures, 19 files in " + report);
+        assertThat(r.out()).startsWith("report of 12 of 12 cells: 6 tables, 2 figures, 21 files in " + report);
         joints = Files.readAllLines(report.resolve("family.csv")).stream().skip(1).map(l -> l.split(",")[2])
                 .filter(j -> j.matches("[pc]\\d\\d-.*")).distinct().toList();
         assertThat(joints).hasSize(3);
@@ -59,11 +59,12 @@ class CliFamilyReportTest {
         assertThat(CliReportTest.files(report).keySet()).contains("family.csv", "family.md", "ablation.csv",
                 "ablation.md", "fig-family.png", "fig-family.svg", "fig-family.csv", "fig-family.md",
                 "fig-ablation.png", "fig-ablation.svg", "fig-ablation.csv", "fig-ablation.md", "valid-poses.csv",
-                "valid-poses.md");
+                "valid-poses.md", "steep.csv", "steep.md");
         String index = Files.readString(report.resolve("index.md"));
         assertThat(index).contains("### The family: per joint and over the joints",
                 "Data: [ablation.csv](ablation.csv)", "](fig-family.png)", "[data (CSV)](fig-ablation.csv)", "| issue 9 target |",
-                "### Valid poses: the dead zone on the family");
+                "### Valid poses: the dead zone on the family",
+                "### Where the error lies: the exact correction's steep places");
         for (String f : List.of("fig-family.png", "fig-ablation.png")) {
             BufferedImage image = ImageIO.read(report.resolve(f).toFile());
             assertThat(image.getWidth()).as(f).isEqualTo(960);

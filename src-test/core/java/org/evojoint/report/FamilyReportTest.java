@@ -145,13 +145,13 @@ class FamilyReportTest {
     @Test
     void aLabelledSweepGetsTheFamilyTableAndFigureAndAnAblationItsOwnToo() {
         assertThat(familyReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
-                "valid-poses");
+                "valid-poses", "steep");
         assertThat(familyReport.figures()).extracting(Figure::id).containsExactly("fig-family");
         assertThat(ablationReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
-                "valid-poses", "ablation");
+                "valid-poses", "steep", "ablation");
         assertThat(ablationReport.figures()).extracting(Figure::id).containsExactly("fig-family", "fig-ablation");
         assertThat(misnamedReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
-                "valid-poses");
+                "valid-poses", "steep");
         assertThat(ablationReport.introduction()).contains("(labelled: `joint` for `limb`, `constraint`;"
                 + " `inheritance` for `evolution.lamarckian`)");
     }

@@ -69,6 +69,7 @@ public final class ReportBuilder {
             tables.add(FamilyReport.table(family));
             figures.add(FamilyReport.figure(family));
             tables.add(ValidPoseReport.table(family, data));
+            tables.add(SteepErrorReport.table(family, data));
             if (family.ablation()) {
                 tables.add(AblationReport.table(family));
                 figures.add(AblationReport.figure(family));
