@@ -1,6 +1,7 @@
 package org.evojoint.report;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.evojoint.report.TinyFamily.check;
 import static org.assertj.core.api.Assertions.within;
 
 import java.nio.file.Path;
@@ -15,16 +16,9 @@ import org.evojoint.constraint.Steepness;
 import org.evojoint.correction.NetworkCorrector;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.PatternSet;
-import org.evojoint.evolution.RunControl;
 import org.evojoint.io.Json;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
-import org.evojoint.sweep.Shard;
-import org.evojoint.sweep.Sweep;
-import org.evojoint.sweep.SweepListener;
-import org.evojoint.sweep.SweepReader;
-import org.evojoint.sweep.SweepRun;
-import org.evojoint.testing.Samples;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -43,9 +37,7 @@ class SteepErrorReportTest {
 
     @BeforeAll
     static void runSweep() throws Exception {
-        SweepRun.run(Sweep.of(SweepReader.read(Samples.file("sweeps/tiny-family.json"))), tmp, Shard.ALL, 1, false,
-                SweepListener.NONE, new RunControl());
-        report = ReportBuilder.build(SweepResults.read(tmp), 0);
+        report = TinyFamily.runAndReport(tmp);
     }
 
     /** One run by hand: its joint, patterns, steep patterns and the summed endpoint errors of each kind. */
@@ -114,10 +106,5 @@ class SteepErrorReportTest {
         }
         assertThat(ReportBuilderTest.number(t, last, "endpoint error, all"))
                 .isCloseTo(ReportBuilderTest.number(family, allJoints, "endpoint error mean"), within(1e-4));
-    }
-
-    static void check(Table t, int row, String column, double expected) {
-        double v = ReportBuilderTest.number(t, row, column);
-        assertThat(v).as(column + " of row " + row).isCloseTo(expected, within(Math.abs(expected) * 1e-3 + 1e-12));
     }
 }

@@ -1,7 +1,7 @@
 package org.evojoint.report;
 
 import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.within;
+import static org.evojoint.report.TinyFamily.check;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -18,19 +18,12 @@ import org.evojoint.correction.NetworkCorrector;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.PatternSet;
-import org.evojoint.evolution.RunControl;
 import org.evojoint.experiment.DeadZoneCalibration;
 import org.evojoint.io.Json;
 import org.evojoint.metrics.DeadZone;
 import org.evojoint.netfile.NetFile;
 import org.evojoint.quaternion.Quaternion;
 import org.evojoint.quaternion.Vec3;
-import org.evojoint.sweep.Shard;
-import org.evojoint.sweep.Sweep;
-import org.evojoint.sweep.SweepListener;
-import org.evojoint.sweep.SweepReader;
-import org.evojoint.sweep.SweepRun;
-import org.evojoint.testing.Samples;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -48,9 +41,7 @@ class ValidPoseReportTest {
 
     @BeforeAll
     static void runSweep() throws Exception {
-        SweepRun.run(Sweep.of(SweepReader.read(Samples.file("sweeps/tiny-family.json"))), tmp, Shard.ALL, 1, false,
-                SweepListener.NONE, new RunControl());
-        report = ReportBuilder.build(SweepResults.read(tmp), 0);
+        report = TinyFamily.runAndReport(tmp);
     }
 
     /** One run as computed here: share below 0.25 degree and invalid error, without and with the zone. */
@@ -156,11 +147,5 @@ class ValidPoseReportTest {
 
     static double mean(List<ByHand> runs, java.util.function.ToDoubleFunction<ByHand> f) {
         return runs.stream().mapToDouble(f).average().orElseThrow();
-    }
-
-    /** The table rounds to 4 significant digits. */
-    static void check(Table t, int row, String column, double expected) {
-        double v = ReportBuilderTest.number(t, row, column);
-        assertThat(v).as(column + " of row " + row).isCloseTo(expected, within(Math.abs(expected) * 1e-3 + 1e-12));
     }
 }
