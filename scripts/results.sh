@@ -3,6 +3,8 @@
 #
 #   scripts/results.sh            report on results/<study>/ and rebuild docs/results.md (a minute or two)
 #   scripts/results.sh --run      first run (or resume) every study sweep of samples/sweeps/ into runs/study/
+#                                 (a study without runs/study/<study> continues from its copy in results/:
+#                                 scripts/results-resume.sh)
 #                                 (breadth-first: repeat 1 of every combination, then repeat 2, ...),
 #                                 then copy each sweep's results into results/<study>/ (hours: docs/results.md
 #                                 says how many)
@@ -26,6 +28,9 @@ if [ $# -gt 0 ]; then echo "usage: scripts/results.sh [--run]" >&2; exit 2; fi
 if $run; then
   for s in $studies; do
     out="runs/study/$s"
+    if [ ! -e "$out" ] && [ -f "results/$s/sweep.json" ]; then
+      scripts/results-resume.sh "results/$s" "$out"   # continue from the committed copy, not from nothing
+    fi
     echo "results: sweep $s -> $out" >&2
     if [ -n "${SHARDS:-}" ]; then
       command -v parallel >/dev/null || { echo "results: SHARDS needs GNU parallel" >&2; exit 1; }
