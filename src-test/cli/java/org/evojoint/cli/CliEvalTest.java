@@ -1,6 +1,7 @@
 package org.evojoint.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -9,6 +10,7 @@ import java.util.Locale;
 
 import com.fasterxml.jackson.databind.JsonNode;
 
+import org.evojoint.correction.SteepPatterns;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.Split;
@@ -58,7 +60,8 @@ class CliEvalTest {
      */
     static JsonNode existing(JsonNode split) {
         com.fasterxml.jackson.databind.node.ObjectNode o = split.deepCopy();
-        assertThat(o.remove(List.of("invalidPatterns", "validPatterns", "validTurns"))).isNotNull();
+        assertThat(o.remove(List.of("invalidPatterns", "validPatterns", "steepPatterns", "otherPatterns",
+                "validTurns"))).isNotNull();
         return o;
     }
 
@@ -78,6 +81,18 @@ class CliEvalTest {
 
             assertThat(Json.write(existing(m))).isEqualTo(Json.write(ErrorReportJson.of(e))); // exact doubles
             assertThat(m.get("patterns").asInt()).isEqualTo(f.data().split(s).size());
+            // the steep patterns and the others part the split: their errors add up to its own
+            JsonNode steep = m.get("steepPatterns"), others = m.get("otherPatterns");
+            boolean[] mask = SteepPatterns.of(f.file().joint(), f.data().split(s));
+            int ns = 0;
+            for (boolean b : mask) {
+                ns += b ? 1 : 0;
+            }
+            assertThat(steep.get("patterns").asInt()).isEqualTo(ns);
+            assertThat(others.get("patterns").asInt()).isEqualTo(mask.length - ns);
+            double sum = (ns == 0 ? 0 : ns * steep.get("meanPythagorean").asDouble())
+                    + (mask.length - ns) * others.get("meanPythagorean").asDouble();
+            assertThat(sum / mask.length).isCloseTo(e.meanPythagorean(), within(1e-12));
             assertThat(m.get("sse").asDouble()).isEqualTo(e.sse());
             assertThat(m.get("meanAngularDeg").asDouble()).isEqualTo(e.meanAngularDeg());
             assertThat(m.get("meanPythagoreanRaw").asDouble()).isEqualTo(e.meanPythagoreanRaw());
@@ -113,7 +128,8 @@ class CliEvalTest {
 
             assertThat(lines).contains(errors, confusion, bothWays);
         }
-        assertThat(r.out()).contains("mean pyth raw", "mean 4d", "max 4d raw");
+        assertThat(r.out()).contains("mean pyth raw", "mean 4d", "max 4d raw", "by steepness: patterns where the exact"
+                + " correction is steep or jumps");
     }
 
     @Test

@@ -8,6 +8,7 @@ import java.util.concurrent.Callable;
 
 import org.evojoint.correction.BoundaryJump;
 import org.evojoint.correction.NetworkCorrector;
+import org.evojoint.correction.SteepPatterns;
 import org.evojoint.correction.TrainingDomain;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
@@ -117,7 +118,7 @@ final class EvalCommand implements Callable<Integer> {
         Map<Split, double[][]> outputs = new EnumMap<>(Split.class);
         Map<Split, ErrorReport> reports = new EnumMap<>(Split.class);
         Map<Split, ValidTurns> turns = new EnumMap<>(Split.class);
-        Map<Split, ErrorReport[]> byClass = new EnumMap<>(Split.class);
+        Map<Split, ErrorReport[]> byClass = new EnumMap<>(Split.class), bySteepness = new EnumMap<>(Split.class);
         TrainingDomain.Counter domain = TrainingDomain.of(nf).counter(nf.limbAxis());
         for (Split s : Split.values()) {
             PatternSet set = dataset.split(s);
@@ -133,6 +134,15 @@ final class EvalCommand implements Callable<Integer> {
                             nf.limbAxis(), thresholdDeg, nf.deadZone())});
                 turns.put(s, ValidTurns.of(set, Metrics.turns(set, o, nf.target(), nf.inputMode(), nf.limbAxis(),
                         nf.deadZone())));
+                boolean[] steep = SteepPatterns.of(nf.joint(), set), others = new boolean[steep.length];
+                for (int i = 0; i < steep.length; i++) {
+                    others[i] = !steep[i];
+                }
+                bySteepness.put(s, new ErrorReport[] {
+                    Metrics.evaluateWhere(set, o, steep, nf.target(), nf.targetHemisphere(), nf.inputMode(),
+                            nf.limbAxis(), thresholdDeg, nf.deadZone()),
+                    Metrics.evaluateWhere(set, o, others, nf.target(), nf.targetHemisphere(), nf.inputMode(),
+                            nf.limbAxis(), thresholdDeg, nf.deadZone())});
                 double[][] in = set.inputs();
                 for (int i = 0; i < set.size(); i++) {
                     domain.add(in[0][i], in[1][i], in[2][i], in[3][i]);
@@ -154,9 +164,10 @@ final class EvalCommand implements Callable<Integer> {
                 jumpSeed) : null;
         PrintWriter w = spec.commandLine().getOut();
         if (json) {
-            w.print(Json.write(EvalReport.json(reports, byClass, turns, jump)));
+            w.print(Json.write(EvalReport.json(reports, byClass, bySteepness, turns, jump)));
         } else {
-            EvalReport.print(w, "evaluation of " + net + " on " + data, nf, reports, byClass, turns, jump);
+            EvalReport.print(w, "evaluation of " + net + " on " + data, nf, reports, byClass, bySteepness, turns,
+                    jump);
             if (out != null) {
                 w.println("wrote " + out);
             }

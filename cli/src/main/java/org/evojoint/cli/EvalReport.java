@@ -7,6 +7,7 @@ import java.util.Map;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
+import org.evojoint.constraint.Steepness;
 import org.evojoint.correction.BoundaryJump;
 import org.evojoint.dataset.Split;
 import org.evojoint.experiment.ErrorReportJson;
@@ -27,14 +28,15 @@ final class EvalReport {
      * dead zone applied (when the net has one) and the boundary jump (when measured, else null).
      */
     static void print(PrintWriter w, String title, NetFile nf, Map<Split, ErrorReport> reports,
-                      Map<Split, ErrorReport[]> byClass, Map<Split, ValidTurns> turns, BoundaryJump jump) {
+                      Map<Split, ErrorReport[]> byClass, Map<Split, ErrorReport[]> bySteepness,
+                      Map<Split, ValidTurns> turns, BoundaryJump jump) {
         print(w, title, nf, reports);
         w.printf(Locale.ROOT, "  by class: invalid patterns, then valid ones%n");
-        w.printf(Locale.ROOT, "  %-10s %9s %13s %13s %13s %9s %13s %13s%n", "split", "invalid", "mean pyth",
-                "mean 4d", "mean ang deg", "valid", "mean pyth", "mean 4d");
-        byClass.forEach((s, r) -> w.printf(Locale.ROOT, "  %-10s %9d %13.6g %13.6g %13.6g %9d %13.6g %13.6g%n",
-                s.label(), r[0].patterns(), r[0].meanPythagorean(), r[0].meanDistance4d(), r[0].meanAngularDeg(),
-                r[1].patterns(), r[1].meanPythagorean(), r[1].meanDistance4d()));
+        pairs(w, "invalid", "valid", byClass);
+        w.printf(Locale.ROOT, "  by steepness: patterns where the exact correction is steep or jumps (a neighbour %s deg"
+                + " away corrected more than %s times as far; no network can follow a jump), then the others%n",
+                plain(Steepness.DEFAULT_DELTA_DEG), plain(Steepness.FACTOR));
+        pairs(w, "steep", "others", bySteepness);
         w.printf(Locale.ROOT, "  turns of valid orientations, degrees%s%n", nf.deadZone().active()
                 ? String.format(Locale.ROOT, " (dead zone %s to %s deg applied)", plain(nf.deadZone().startDeg()),
                         plain(nf.deadZone().endDeg()))
@@ -49,6 +51,15 @@ final class EvalReport {
                     plain(jump.deltaDeg()), jump.skipped(), jump.meanNetDeg(), jump.maxNetDeg(), jump.meanExactDeg(),
                     jump.maxExactDeg());
         }
+    }
+
+    /** Per split, two disjoint parts of it side by side: patterns, mean endpoint, 4-D and angular errors. */
+    private static void pairs(PrintWriter w, String first, String second, Map<Split, ErrorReport[]> parts) {
+        w.printf(Locale.ROOT, "  %-10s %9s %13s %13s %13s %9s %13s %13s %13s%n", "split", first, "mean pyth",
+                "mean 4d", "mean ang deg", second, "mean pyth", "mean 4d", "mean ang deg");
+        parts.forEach((s, r) -> w.printf(Locale.ROOT, "  %-10s %9d %13.6g %13.6g %13.6g %9d %13.6g %13.6g %13.6g%n",
+                s.label(), r[0].patterns(), r[0].meanPythagorean(), r[0].meanDistance4d(), r[0].meanAngularDeg(),
+                r[1].patterns(), r[1].meanPythagorean(), r[1].meanDistance4d(), r[1].meanAngularDeg()));
     }
 
     /** Two tables, errors and classification: one row each would not fit a terminal. */
@@ -93,16 +104,22 @@ final class EvalReport {
 
     /**
      * {@link #json(Map)} with each split's {@code invalidPatterns} and {@code validPatterns} (the metrics of each
-     * class alone) and {@code validTurns} objects added, and with a top-level
+     * class alone), {@code steepPatterns} and {@code otherPatterns} (where the exact correction is steep or jumps,
+     * and elsewhere) and {@code validTurns} objects added, and with a top-level
      * {@code boundaryJump} object when {@code jump} is not null.
      */
     static ObjectNode json(Map<Split, ErrorReport> reports, Map<Split, ErrorReport[]> byClass,
-                           Map<Split, ValidTurns> turns, BoundaryJump jump) {
+                           Map<Split, ErrorReport[]> bySteepness, Map<Split, ValidTurns> turns, BoundaryJump jump) {
         ObjectNode o = json(reports);
         byClass.forEach((s, r) -> {
             ObjectNode split = (ObjectNode) o.get(s.label());
             split.set("invalidPatterns", ErrorReportJson.of(r[0]));
             split.set("validPatterns", ErrorReportJson.of(r[1]));
+        });
+        bySteepness.forEach((s, r) -> {
+            ObjectNode split = (ObjectNode) o.get(s.label());
+            split.set("steepPatterns", ErrorReportJson.of(r[0]));
+            split.set("otherPatterns", ErrorReportJson.of(r[1]));
         });
         turns.forEach((s, t) -> {
             ObjectNode v = ((ObjectNode) o.get(s.label())).putObject("validTurns");

@@ -317,15 +317,32 @@ public final class Metrics {
     public static ErrorReport evaluateClass(PatternSet data, double[][] outputs, boolean valid, TargetKind target,
                                             TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
                                             double thresholdDeg, DeadZone zone) {
+        boolean[] mine = new boolean[data.size()];
+        for (int i = 0; i < mine.length; i++) {
+            mine[i] = data.valid(i) == valid;
+        }
+        return evaluateWhere(data, outputs, mine, target, hemisphere, mode, limbAxis, thresholdDeg, zone);
+    }
+
+    /**
+     * {@link #evaluate(PatternSet, double[][], TargetKind, TargetHemisphere, InputMode, Vec3, double, DeadZone)} on
+     * the patterns {@code i} of {@code data} with {@code where[i]} only (with their outputs).
+     */
+    public static ErrorReport evaluateWhere(PatternSet data, double[][] outputs, boolean[] where, TargetKind target,
+                                            TargetHemisphere hemisphere, InputMode mode, Vec3 limbAxis,
+                                            double thresholdDeg, DeadZone zone) {
+        if (where.length != data.size()) {
+            throw new IllegalArgumentException("a mask of " + where.length + " for " + data.size() + " patterns");
+        }
         int n = 0;
-        for (int i = 0; i < data.size(); i++) {
-            n += data.valid(i) == valid ? 1 : 0;
+        for (boolean w : where) {
+            n += w ? 1 : 0;
         }
         PatternSet.Builder b = new PatternSet.Builder(n);
         double[][] o = new double[4][n];
         for (int i = 0, k = 0; i < data.size(); i++) {
-            if (data.valid(i) == valid) {
-                b.add(data.input(i).toArray(), data.target(i).toArray(), valid);
+            if (where[i]) {
+                b.add(data.input(i).toArray(), data.target(i).toArray(), data.valid(i));
                 for (int c = 0; c < 4; c++) {
                     o[c][k] = outputs[c][i];
                 }

@@ -6,12 +6,11 @@ import java.util.List;
 import java.util.Map;
 import java.util.function.ToDoubleFunction;
 
-import org.evojoint.constraint.Constraint;
 import org.evojoint.constraint.Steepness;
+import org.evojoint.correction.SteepPatterns;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.netfile.NetFile;
-import org.evojoint.quaternion.Vec3;
 import org.evojoint.report.FamilyCells.Choice;
 import org.evojoint.report.FamilyCells.Group;
 import org.evojoint.report.FamilyCells.Joint;
@@ -58,14 +57,12 @@ final class SteepErrorReport {
         /** {@code cell}'s best network on {@code test}, its dataset's test split, its dead zone applied. */
         static Split of(CellResult cell, PatternSet test) {
             NetFile net = NetFile.read(cell.dir().resolve(EvolutionRun.BEST_NET));
-            Constraint c = cell.config().joint().constraint();
-            Vec3 a = net.limbAxis();
-            double[] error = PatternErrors.of(net, test, c.center()).endpoint();
-            double delta = Math.toRadians(Steepness.DEFAULT_DELTA_DEG);
+            double[] error = PatternErrors.of(net, test, cell.config().joint().constraint().center()).endpoint();
+            boolean[] steepPatterns = SteepPatterns.of(cell.config().joint(), test);
             int steep = 0;
             double es = 0, er = 0;
             for (int i = 0; i < test.size(); i++) {
-                if (Steepness.steep(c, test.input(i).rotate(a), delta)) {
+                if (steepPatterns[i]) {
                     steep++;
                     es += error[i];
                 } else {
