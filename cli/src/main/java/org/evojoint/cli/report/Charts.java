@@ -179,11 +179,29 @@ final class Charts {
             NumberAxis n = new NumberAxis(a.label());
             n.setAutoRangeIncludesZero(false);
             n.setAutoRangeStickyZero(false); // a margin below a zero minimum too, so that points at 0 are not cut in half
-            n.setStandardTickUnits(NumberAxis.createStandardTickUnits(Locale.ROOT));
+            n.setStandardTickUnits(decimalTickUnits());
             axis = n;
         }
         axis.setLabelFont(FONT);
         return axis;
+    }
+
+    /**
+     * Tick steps of 1, 2, 2.5 and 5 times a power of ten, each labelled with the decimals it needs, so that
+     * neighbouring ticks never read the same. (JFreeChart's standard units label a step of 0.0005 with three
+     * decimals: 0.0335 and 0.034 both read "0.034".)
+     */
+    static TickUnits decimalTickUnits() {
+        TickUnits units = new TickUnits();
+        DecimalFormatSymbols root = DecimalFormatSymbols.getInstance(Locale.ROOT);
+        for (int e = -12; e <= 12; e++) {
+            for (double m : new double[] {1, 2, 2.5, 5}) {
+                int decimals = Math.max(0, -e + (m == 2.5 ? 1 : 0));
+                DecimalFormat f = new DecimalFormat(decimals == 0 ? "0" : "0." + "0".repeat(decimals), root);
+                units.add(new NumberTickUnit(m * Math.pow(10, e), f));
+            }
+        }
+        return units;
     }
 
     /** The series of {@code f} on axis {@code index} ({@code second}: the right axis) as one dataset and renderer. */
