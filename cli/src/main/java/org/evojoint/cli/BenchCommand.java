@@ -51,8 +51,8 @@ import picocli.CommandLine.Model.CommandSpec;
             + "sample's unless --net names another.",
             "Targets: (a) >= 2.0e9 CUPS; (b) >= 1e7 network corrections/s and >= 4 times the exact correction's "
             + "rate; (c) a GMLP query no slower than the exact correction, the layered one at most half of it; "
-            + "(d) <= 60 s in the paper's profile. Ratios come from one run, side by side: compare them rather than absolute figures "
-            + "across runs."})
+            + "(d) <= 60 s in the paper's profile. Ratios come from one run, side by side: compare them rather "
+            + "than absolute figures across runs."})
 final class BenchCommand implements Callable<Integer> {
 
     /** The parts {@code --only} selects, by label. */

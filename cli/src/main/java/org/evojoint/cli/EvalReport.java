@@ -33,8 +33,8 @@ final class EvalReport {
         print(w, title, nf, reports);
         w.printf(Locale.ROOT, "  by class: invalid patterns, then valid ones%n");
         pairs(w, "invalid", "valid", byClass);
-        w.printf(Locale.ROOT, "  by steepness: patterns where the exact correction is steep or jumps (a neighbour %s deg"
-                + " away corrected more than %s times as far; no network can follow a jump), then the others%n",
+        w.printf(Locale.ROOT, "  by steepness: patterns where the exact correction is steep or jumps (a neighbour"
+                + " %s deg away corrected more than %s times as far; no network can follow a jump), then the others%n",
                 plain(Steepness.DEFAULT_DELTA_DEG), plain(Steepness.FACTOR));
         pairs(w, "steep", "others", bySteepness);
         w.printf(Locale.ROOT, "  turns of valid orientations, degrees%s%n", nf.deadZone().active()

@@ -30,7 +30,10 @@ public final class Steepness {
     private Steepness() {
     }
 
-    /** Whether the exact correction of {@code c} is steep at the unit direction {@code u}, probed at {@code deltaRad}. */
+    /**
+     * Whether the exact correction of {@code c} is steep at the unit direction {@code u}, probed at
+     * {@code deltaRad} (in (0, pi/4)).
+     */
     public static boolean steep(Constraint c, Vec3 u, double deltaRad) {
         if (!(deltaRad > 0 && deltaRad < Math.PI / 4)) {
             throw new IllegalArgumentException("the probe's distance must be in (0, 45) degrees, got "
