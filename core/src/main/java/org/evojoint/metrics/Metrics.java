@@ -190,7 +190,9 @@ public final class Metrics {
             }
             boolean endpoint = target == TargetKind.ENDPOINT;
             double d4, d4Raw;
-            networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, limbAxis, target, net);
+            if (!endpoint) {
+                networkCorrected(o, qw, qx, qy, qz, sw, sx, sy, sz, limbAxis, target, net);
+            }
             if (target == TargetKind.CORRECTION) {
                 d4Raw = distance4d(raw, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
                 d4 = distance4d(o, ft[0][i], ft[1][i], ft[2][i], ft[3][i]);
@@ -201,6 +203,8 @@ public final class Metrics {
                 // the 4-D distances compare corrections, as for the other targets: the network's between(u, b^)
                 // (raw: at the length of the output's direction) with the exact between(u, b)
                 endpointCorrection(o, sw, sx, sy, sz, limbAxis, kNet);
+                // the network-corrected orientation k q, as networkCorrected forms it, from the one correction
+                QuaternionArrays.multiply(kNet[0], kNet[1], kNet[2], kNet[3], qw, qx, qy, qz, net, 0);
                 d4 = distance4d(kNet, ideal[0], ideal[1], ideal[2], ideal[3]);
                 double len = Math.sqrt(raw[1] * raw[1] + raw[2] * raw[2] + raw[3] * raw[3]);
                 for (int c = 0; c < 4; c++) {

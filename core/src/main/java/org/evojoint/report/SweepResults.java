@@ -12,7 +12,6 @@ import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
-import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.PatternSet;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.experiment.EvolutionRun;
@@ -245,24 +244,26 @@ public record SweepResults(Path dir, String name, String description, List<Strin
                 || summary.generations() != config.evolution().generations()) {
             return null; // the summary of an earlier run of this directory: the cell is being run again
         }
-        if (config.dataset().target() == TargetKind.ENDPOINT) {
-            summary = summary.withDistances4d(remeasuredTest(run, config));
-        }
         int combination = e.path("combination").asInt();
-        return new CellResult(id, e.path("index").asInt(i), combination, e.path("repeat").asInt(), vs,
+        CellResult cell = new CellResult(id, e.path("index").asInt(i), combination, e.path("repeat").asInt(), vs,
                 picks(vary, combination), dataSeed, evoSeed, run, config, summary);
+        if (config.dataset().target() != TargetKind.ENDPOINT) {
+            return cell;
+        }
+        return new CellResult(cell.id(), cell.index(), combination, cell.repeat(), vs, cell.picks(), dataSeed,
+                evoSeed, run, config, summary.withDistances4d(remeasuredTest(cell)));
     }
 
     /**
-     * The test split's measures of an {@code endpoint} run's best net, measured again on its dataset generated from
-     * {@code config} (with the net's dead zone, as the run measured them). Summaries written before the 4-D distance
+     * The test split's measures of an {@code endpoint} cell's best net, measured again on its dataset generated from
+     * its configuration (with the net's dead zone, as the run measured them). Summaries written before the 4-D distance
      * compared corrections for every target record, for this target, the distance to the target {@code (0, b)},
      * which equals the endpoint error; measured again, the 4-D column of a study means the same for every cell,
      * whichever version wrote it ({@link Metrics}).
      */
-    private static ErrorReport remeasuredTest(Path run, RunConfig config) {
-        NetFile net = NetFile.read(run.resolve(EvolutionRun.BEST_NET));
-        PatternSet test = DatasetGenerator.generate(config.joint(), config.dataset()).test();
+    private static ErrorReport remeasuredTest(CellResult cell) {
+        NetFile net = NetFile.read(cell.dir().resolve(EvolutionRun.BEST_NET));
+        PatternSet test = CellDatasets.generate(cell).test(); // checked against the cell's dataset.csv if any
         return Metrics.evaluate(test, net.outputs(test), net.target(), net.targetHemisphere(), net.inputMode(),
                 net.limbAxis(), Metrics.DEFAULT_THRESHOLD_DEG, net.deadZone());
     }
