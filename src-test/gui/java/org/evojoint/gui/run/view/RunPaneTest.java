@@ -134,8 +134,11 @@ class RunPaneTest {
     void pauseResumeAndStopFromTheButtons(FxRobot robot) throws Exception {
         load(robot, TinyConfigs.slowJson(40));
 
+        // the buttons looked up before the run starts or while it is paused: a lookup walks the scene graph from the
+        // test thread, and while the run goes on the charts' nodes change under it
+        Button pause = robot.lookup("#pause").queryAs(Button.class);
         robot.clickOn("#start");
-        robot.clickOn("#pause");
+        robot.clickOn(pause);
         waitFor(RunState.PAUSED);
         int paused = vm.getSeries().size();
         assertThat(paused).isBetween(1, 39);
@@ -144,9 +147,10 @@ class RunPaneTest {
         assertThat(robot.lookup("#pause").queryAs(Button.class).isDisabled()).isTrue();
         assertThat(robot.lookup("#start").queryAs(Button.class).isDisabled()).isTrue();
 
+        Button stop = robot.lookup("#stop").queryAs(Button.class);
         robot.clickOn("#resume");
         WaitForAsyncUtils.waitFor(60, TimeUnit.SECONDS, () -> vm.getSeries().size() > paused);
-        robot.clickOn("#stop");
+        robot.clickOn(stop);
         waitFor(RunState.STOPPED);
 
         assertThat(vm.getSeries().size()).isBetween(paused + 1, 39);
