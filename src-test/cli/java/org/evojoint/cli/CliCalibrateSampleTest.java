@@ -66,10 +66,11 @@ class CliCalibrateSampleTest {
         assertThat(cal.get("datasetSeed").asLong()).isEqualTo(21);
         assertThat(cal.get("sampleSeed").asLong()).isEqualTo(DeadZoneCalibration.sampleSeed(21));
         assertThat(cal.get("validPatterns").asInt()).isEqualTo(2000);
+        assertThat(cal.get("tailCap").asDouble()).isEqualTo(DeadZone.TAIL_CAP);
         assertThat(cal.has("data")).isFalse();
         assertThat(r.out()).startsWith("dead zone " + run.startDeg() + " to " + run.endDeg() + " deg (the 99.5-th"
                 + " percentile of the turns of 2000 valid patterns drawn from the net's configuration (dataset.seed"
-                + " 21), times 2)");
+                + " 21) or 4 times their 90th, whichever is lower; times 2)");
 
         // a net trained without a zone gets the zone a run with "deadZone": {} would have given it
         CliRun p = CliRun.of("calibrate", plain, "--out", dir.resolve("plain-zoned.json"));
@@ -104,7 +105,8 @@ class CliCalibrateSampleTest {
             NetFile n = NetFile.read(out);
             assertThat(n.deadZone()).isEqualTo(split).isNotEqualTo(NetFile.read(zoned).deadZone());
             assertThat(n.provenance().get("deadZoneCalibration").get("split").asText()).isEqualTo("validation");
-            assertThat(r.out()).contains("valid validation patterns, times 2)");
+            assertThat(r.out()).contains("valid validation patterns or 4 times their 90th, whichever is lower;"
+                    + " times 2)");
         }
     }
 

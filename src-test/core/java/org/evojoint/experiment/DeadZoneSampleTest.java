@@ -90,6 +90,43 @@ class DeadZoneSampleTest {
     }
 
     @Test
+    void theCheckSampleIsValidPatternsFromAStreamApartFromTheCalibrationsAndTheSplits() {
+        RunConfig c = cone(10);
+        Joint joint = c.joint();
+        PatternSet check = DeadZoneCalibration.checkSample(joint, c.dataset(), 3000);
+        assertThat(check.size()).isEqualTo(3000);
+        assertThat(check.invalidCount()).isZero();
+        for (int i = 0; i < check.size(); i++) {
+            assertThat(joint.isValid(check.input(i))).as("pattern %d", i).isTrue();
+        }
+        // deterministic in dataset.seed alone, like the calibration sample
+        DatasetSpec other = c.dataset().toBuilder().splits(7, 3, 900).build();
+        assertThat(DeadZoneCalibration.checkSample(joint, other, 3000)).isEqualTo(check);
+        assertThat(DeadZoneCalibration.checkSample(joint, c.dataset().toBuilder().seed(12).build(), 3000))
+                .isNotEqualTo(check);
+        // none of its patterns is in the calibration sample or the splits
+        Set<Quaternion> seen = new HashSet<>();
+        PatternSet calibration = DeadZoneCalibration.validSample(joint, c.dataset(), 2000);
+        for (int i = 0; i < calibration.size(); i++) {
+            seen.add(calibration.input(i));
+        }
+        Dataset data = DatasetGenerator.generate(joint, c.dataset().toBuilder().splits(2000, 2000, 2000).build());
+        for (Split s : Split.values()) {
+            for (int i = 0; i < data.split(s).size(); i++) {
+                seen.add(data.split(s).input(i));
+            }
+        }
+        for (int i = 0; i < check.size(); i++) {
+            assertThat(seen).doesNotContain(check.input(i));
+        }
+        // a valid region the sampler cannot hit gives no check sample, quickly, rather than a refusal
+        RunConfig tiny = cone(0.2);
+        PatternSet none = assertTimeoutPreemptively(Duration.ofSeconds(30),
+                () -> DeadZoneCalibration.checkSample(tiny.joint(), tiny.dataset(), 10_000));
+        assertThat(none.size()).isZero();
+    }
+
+    @Test
     void theSampleKeepsTheDatasetsHemisphere() {
         RunConfig c = cone(60);
         DatasetSpec both = c.dataset().toBuilder().hemisphere(HemisphereMode.BOTH).build();

@@ -181,4 +181,32 @@ class DeadZoneTest {
         assertThatThrownBy(() -> DeadZone.calibrate(turns, 99, 1)).hasMessageContaining("ratio must be above 1");
         assertThatThrownBy(() -> DeadZone.calibrate(new double[] {0, 0}, 99, 2)).hasMessageContaining("all 0");
     }
+
+    @Test
+    void aTailOfLargeTurnsDoesNotCarryTheZoneAwayFromTheBulk() {
+        // 990 turns spread over 0 to 2 degrees and 10 (1 %) at 95 to 99.5 degrees: a region where the network is wrong
+        double[] turns = new double[1000];
+        for (int i = 0; i < 990; i++) {
+            turns[i] = Math.toRadians(2.0 * i / 989);
+        }
+        for (int i = 0; i < 10; i++) {
+            turns[990 + i] = Math.toRadians(95 + 0.5 * i);
+        }
+        assertThat(Math.toDegrees(DeadZone.percentile(turns, 99.5))).isGreaterThan(95); // in the tail
+        double bulk = Math.toDegrees(DeadZone.percentile(turns, 90));
+        assertThat(bulk).isCloseTo(2.0 * 899.1 / 989, within(1e-9)); // r = 899.1
+        DeadZone z = DeadZone.calibrate(turns, 99.5, 2);
+        assertThat(z.startDeg()).isCloseTo(DeadZone.TAIL_CAP * bulk, within(1e-9));
+        assertThat(z.startDeg()).isCloseTo(7.273, within(1e-3));
+        assertThat(z.endDeg()).isCloseTo(2 * z.startDeg(), within(1e-9));
+        // below the cap the percentile stands: 99 % of these turns are the bulk's, and its 99th percentile is in it
+        assertThat(DeadZone.calibrate(turns, 98, 2).startDeg()).isCloseTo(Math.toDegrees(
+                DeadZone.percentile(turns, 98)), within(1e-9)).isLessThan(2);
+        // turns that are mostly exactly 0 have no bulk to cap by: the percentile stands
+        double[] zeros = new double[100];
+        for (int i = 95; i < 100; i++) {
+            zeros[i] = Math.toRadians(1);
+        }
+        assertThat(DeadZone.calibrate(zeros, 99.5, 2).startDeg()).isCloseTo(1, within(1e-9));
+    }
 }

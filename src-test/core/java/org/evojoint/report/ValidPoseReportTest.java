@@ -45,8 +45,8 @@ class ValidPoseReportTest {
     }
 
     /** One run as computed here: share below 0.25 degree and invalid error, without and with the zone. */
-    record ByHand(String joint, int validTest, double shareWithout, double shareWith, double invalidWithout, double invalidWith,
-                  double jumpNet, double jumpExact, DeadZone zone) {
+    record ByHand(String joint, int validCheck, double shareWithout, double shareWith, double invalidWithout,
+                  double invalidWith, double jumpNet, double jumpExact, DeadZone zone) {
     }
 
     static ByHand byHand(JsonNode cell) {
@@ -62,13 +62,19 @@ class ValidPoseReportTest {
         DeadZone zone = DeadZoneCalibration.of(net, sample, DeadZoneSpec.DEFAULT.percentile(),
                 DeadZoneSpec.DEFAULT.ratio());
         NetFile zoned = net.withDeadZone(zone);
+        // the shares on a check sample of 10,000 valid patterns of a stream of their own, the errors on the test split
+        PatternSet check = DeadZoneCalibration.checkSample(config.joint(), config.dataset(), 10_000);
+        assertThat(check.size()).isEqualTo(10_000);
+        assertThat(check.invalidCount()).isZero();
+        assertThat(check.inputs()[0][0]).isNotEqualTo(sample.inputs()[0][0]).isNotEqualTo(data.test().inputs()[0][0]);
         double[] without = figures(new NetworkCorrector(net), config.joint(), data.test());
         double[] with = figures(new NetworkCorrector(zoned), config.joint(), data.test());
+        double shareWithout = figures(new NetworkCorrector(net), config.joint(), check)[0];
+        double shareWith = figures(new NetworkCorrector(zoned), config.joint(), check)[0];
         BoundaryJump jump = BoundaryJump.measure(new NetworkCorrector(zoned), BoundaryJump.DEFAULT_DRAWS,
                 BoundaryJump.DEFAULT_DELTA_DEG, 1);
-        int validTest = data.test().size() - data.test().invalidCount();
-        return new ByHand(cell.path("labels").path("joint").asText(), validTest, without[0], with[0], without[1], with[1],
-                jump.maxNetDeg(), jump.maxExactDeg(), zone);
+        return new ByHand(cell.path("labels").path("joint").asText(), check.size(), shareWithout, shareWith,
+                without[1], with[1], jump.maxNetDeg(), jump.maxExactDeg(), zone);
     }
 
     /** {share of valid patterns turned by less than 0.25 degree, mean endpoint error of the invalid ones}. */
@@ -114,8 +120,7 @@ class ValidPoseReportTest {
             List<ByHand> mine = runs.stream().filter(r -> r.joint().equals(joint)).toList();
             assertThat(ReportBuilderTest.text(t, j, "joint")).isEqualTo(joint);
             assertThat(ReportBuilderTest.number(t, j, "runs")).isEqualTo(mine.size());
-            assertThat(ReportBuilderTest.number(t, j, "valid test patterns")).isEqualTo(mine.stream()
-                    .mapToInt(ByHand::validTest).sum());
+            assertThat(ReportBuilderTest.number(t, j, "valid check patterns")).isEqualTo(10_000 * mine.size());
             assertThat(ReportBuilderTest.number(t, j, "valid calibration patterns")).isEqualTo(2000 * mine.size());
             check(t, j, "valid < 0.25 deg, no zone (%) mean", 100 * mean(mine, ByHand::shareWithout));
             check(t, j, "valid < 0.25 deg, zone (%) mean", 100 * mean(mine, ByHand::shareWith));

@@ -35,7 +35,7 @@ import picocli.CommandLine.Model.CommandSpec;
         description = "Write a copy of a network file with a smooth dead zone (io.deadZone, net format version 4):"
                 + " corrections that turn by less than the zone's start are the identity, those above its end are"
                 + " unchanged, and a smooth ramp joins them. The start is a percentile of the network's turns of"
-                + " valid patterns, the end a multiple of it: by default valid patterns drawn for it from the"
+                + " valid patterns (at most 4 times their 90th percentile), the end a multiple of it: by default valid patterns drawn for it from the"
                 + " configuration in the net's provenance, as training.deadZone does in a run; with --data, the"
                 + " valid patterns of the file's validation split (see docs/valid-poses.md).")
 final class CalibrateCommand implements Callable<Integer> {
@@ -132,13 +132,14 @@ final class CalibrateCommand implements Callable<Integer> {
         cal.put("validPatterns", set.size() - set.invalidCount());
         cal.put("percentile", percentile);
         cal.put("ratio", ratio);
+        cal.put("tailCap", DeadZone.TAIL_CAP);
         NetFile calibrated = new NetFile(nf.network(), nf.target(), nf.targetHemisphere(), nf.inputMode(),
                 nf.limbAxis(), nf.constraint(), prov, zone);
         calibrated.write(out);
         PrintWriter w = spec.commandLine().getOut();
-        w.printf(Locale.ROOT, "dead zone %s to %s deg (the %s-th percentile of the turns of %s, times %s)%nwrote"
-                + " %s%n",
-                zone.startDeg(), zone.endDeg(), EvalReport.plain(percentile), source, EvalReport.plain(ratio), out);
+        w.printf(Locale.ROOT, "dead zone %s to %s deg (the %s-th percentile of the turns of %s or %s times their"
+                + " 90th, whichever is lower; times %s)%nwrote %s%n", zone.startDeg(), zone.endDeg(),
+                EvalReport.plain(percentile), source, EvalReport.plain(DeadZone.TAIL_CAP), EvalReport.plain(ratio), out);
         return ExitCodes.OK;
     }
 

@@ -40,6 +40,12 @@ public final class DeadZoneCalibration {
      */
     static final long SAMPLE_STREAM = 3;
 
+    /**
+     * The key of the check sample's seed ({@link #checkSample}): a fourth stream, independent of the splits and of
+     * the calibration sample, so that a zone is measured on patterns it was not calibrated on.
+     */
+    static final long CHECK_STREAM = 4;
+
     /** The key of the sample's size. */
     private static final String SAMPLE_KEY = "training.deadZone.validPatterns";
 
@@ -123,15 +129,35 @@ public final class DeadZoneCalibration {
      * @throws InvalidValueException naming {@code key}
      */
     public static PatternSet validSample(Joint joint, DatasetSpec dataset, int count, String key, String fix) {
-        DatasetSpec spec = dataset.toBuilder().splits(count, 0, 0).invalidShare(0).noBoundaryFocus()
-                .seed(sampleSeed(dataset.seed())).build();
         try {
-            return DatasetGenerator.generate(joint, spec).train();
+            return DatasetGenerator.generate(joint, validOnly(dataset, count, sampleSeed(dataset.seed()))).train();
         } catch (DatasetGenerator.BalancingException e) {
             throw new InvalidValueException(key, String.format(Locale.ROOT, "cannot draw %d valid patterns to"
                     + " calibrate the dead zone on: only %.4f%% of the sampler's draws are valid; %s", count,
                     100 * e.share(), fix));
         }
+    }
+
+    /**
+     * {@code count} valid patterns for {@code joint}, drawn as {@link #validSample} draws them but from a stream of
+     * their own ({@link #CHECK_STREAM}): independent of the dataset's splits and of the calibration sample, to
+     * measure how a zone treats valid poses on orientations it was not calibrated on. A test split holds only the
+     * valid patterns the sampler happens to give (a few hundred on a polygon, a handful on a small cone), so a share
+     * of 99 % measured on it is uncertain by about half a percent; on 10,000 patterns, by a tenth of that. Empty
+     * when the valid region is too rarely hit for the generator's budget of draws.
+     */
+    public static PatternSet checkSample(Joint joint, DatasetSpec dataset, int count) {
+        long seed = Rng.stream(dataset.seed(), CHECK_STREAM).nextLong() >>> 1;
+        try {
+            return DatasetGenerator.generate(joint, validOnly(dataset, count, seed)).train();
+        } catch (DatasetGenerator.BalancingException e) {
+            return PatternSet.empty();
+        }
+    }
+
+    /** {@code dataset} drawing {@code count} training patterns, all valid, from {@code seed}, and nothing else. */
+    private static DatasetSpec validOnly(DatasetSpec dataset, int count, long seed) {
+        return dataset.toBuilder().splits(count, 0, 0).invalidShare(0).noBoundaryFocus().seed(seed).build();
     }
 
     /**

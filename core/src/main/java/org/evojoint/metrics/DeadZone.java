@@ -187,9 +187,25 @@ public record DeadZone(double startDeg, double endDeg) {
     }
 
     /**
+     * How far above the bulk of the valid patterns' turns a zone may start: at most this many times their 90th
+     * percentile ({@link #calibrate}).
+     */
+    public static final double TAIL_CAP = 4;
+
+    /**
      * The zone calibrated on the turns (radians) of valid patterns: it starts at their {@code percentile}-th
-     * percentile (linear interpolation between order statistics, as {@link #percentile} computes it) and ends at
-     * {@code ratio} times that, so that that share of the valid patterns is left alone exactly.
+     * percentile (linear interpolation between order statistics, as {@link #percentile} computes it), but at most at
+     * {@link #TAIL_CAP} times their 90th percentile, and ends at {@code ratio} times its start; so that that share of
+     * the valid patterns is left alone exactly, unless the cap binds.
+     *
+     * <p>Why the cap: the zone is for the network's small turns of valid poses, its noise about the identity. A
+     * network that is wrong in a small part of the valid region turns the poses there by far more (one of the family's
+     * 125 networks turned about 1 % of its valid poses by 90 to 100 degrees and the rest by less than 4), and a
+     * percentile that falls among those turns would start the zone at 97 degrees and leave almost every invalid pose
+     * uncorrected. The cap keeps the zone at the bulk and leaves those poses as the network turns them. It binds
+     * rarely: on 4 of the family's 125 networks (that one, where the percentile was 47 times the 90th, and three on
+     * the widest cones, where it was 4.0 to 4.8 times) and on none of the 70 networks of two other studies
+     * (docs/valid-poses.md).
      */
     public static DeadZone calibrate(double[] validTurnsRad, double percentile, double ratio) {
         if (validTurnsRad.length == 0) {
@@ -198,7 +214,9 @@ public record DeadZone(double startDeg, double endDeg) {
         if (!(ratio > 1) || !Double.isFinite(ratio)) {
             throw new IllegalArgumentException("the dead zone's end-to-start ratio must be above 1, got " + ratio);
         }
-        double start = Math.toDegrees(percentile(validTurnsRad, percentile));
+        double bulk = percentile(validTurnsRad, 90);
+        double at = percentile(validTurnsRad, percentile);
+        double start = Math.toDegrees(bulk > 0 ? Math.min(at, TAIL_CAP * bulk) : at);
         if (!(start > 0)) {
             throw new IllegalArgumentException("the valid patterns' turns are all 0: no dead zone to calibrate");
         }

@@ -62,7 +62,7 @@ final class ValidPoseReport {
             }
         }
         List<String> cols = new ArrayList<>(f.columns());
-        cols.addAll(List.of(f.name(), "kind", "runs", "valid test patterns", "valid calibration patterns",
+        cols.addAll(List.of(f.name(), "kind", "runs", "valid check patterns", "valid calibration patterns",
                 "runs with >= 99 % below 0.25 deg, zone"));
         for (Column c : COLUMNS) {
             cols.add(c.name() + " mean");
@@ -88,11 +88,14 @@ final class ValidPoseReport {
                 + " turns and an end twice the start" : calibrated == 0 ? "each net's own (`io.deadZone`)"
                 : "each net's own where it has one (" + (runs - calibrated) + " runs), else calibrated by the report"
                 + " as `\"deadZone\": {}` would (" + calibrated + " runs)";
-        return new Table("valid-poses", "Valid poses: the dead zone on the family", "Test split, best network of each"
-                + " complete run, without a dead zone and with one (docs/valid-poses.md); the zone is " + zones + "."
-                + " `valid test patterns` and `valid calibration patterns` are summed over the row's runs: what the"
-                + " shares and the zones rest on (a small cone's test split holds few, the sampler rarely hitting its"
-                + " valid region). A joint's row:"
+        return new Table("valid-poses", "Valid poses: the dead zone on the family", "Best network of each complete run,"
+                + " without a dead zone and with one (docs/valid-poses.md); the zone is " + zones + ". The shares of"
+                + " valid orientations are measured on a check sample of " + ValidPoses.CHECK_PATTERNS + " valid"
+                + " patterns per run, drawn from the run's dataset settings independently of its splits and of the"
+                + " zone's calibration sample (a test split holds a few hundred valid patterns, a small cone's a"
+                + " handful: too few to tell 99 % from 99.5 %); the invalid patterns' errors on the test split."
+                + " `valid check patterns` and `valid calibration patterns` are summed over the row's runs. A joint's"
+                + " row:"
                 + " the mean over its runs and the min (share) or max (the others) over them; a group's"
                 + " row: the mean over its joints of their means, and the min or max over all its runs. Issue 9's aim:"
                 + " at least " + Math.round(100 * AIM_SHARE) + " % of valid orientations turned by less than "
@@ -100,7 +103,7 @@ final class ValidPoseReport {
                 + " below), and no jump of the corrected orientation across the boundary beyond the exact"
                 + " correction's (each run's largest change between orientations " + BoundaryJump.DEFAULT_DELTA_DEG
                 + " degree either side of the boundary, " + BoundaryJump.DEFAULT_DRAWS + " directions, the same"
-                + " for every run). A share is empty where a test split has no valid pattern, and a zone is none"
+                + " for every run). A share is empty where the check sample could not be drawn, and a zone is none"
                 + " (0 to 0) where no valid pattern could be drawn to calibrate it on.", cols, rows);
     }
 
@@ -111,7 +114,7 @@ final class ValidPoseReport {
         r.add(Table.text(joint));
         r.add(Table.text(kind));
         r.add(Table.number(runs.size()));
-        r.add(Table.number(runs.stream().mapToInt(x -> poses.get(x.id()).validTest()).sum()));
+        r.add(Table.number(runs.stream().mapToInt(x -> poses.get(x.id()).validCheck()).sum()));
         r.add(Table.number(runs.stream().mapToInt(x -> poses.get(x.id()).validCalibration()).sum()));
         r.add(Table.number(runs.stream().filter(x -> poses.get(x.id()).shareWith() >= AIM_SHARE).count()));
         for (Column col : COLUMNS) {
