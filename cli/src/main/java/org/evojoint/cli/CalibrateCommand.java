@@ -35,9 +35,10 @@ import picocli.CommandLine.Model.CommandSpec;
         description = "Write a copy of a network file with a smooth dead zone (io.deadZone, net format version 4):"
                 + " corrections that turn by less than the zone's start are the identity, those above its end are"
                 + " unchanged, and a smooth ramp joins them. The start is a percentile of the network's turns of"
-                + " valid patterns (at most 4 times their 90th percentile), the end a multiple of it: by default valid patterns drawn for it from the"
-                + " configuration in the net's provenance, as training.deadZone does in a run; with --data, the"
-                + " valid patterns of the file's validation split (see docs/valid-poses.md).")
+                + " valid patterns, but at most 4 times their 90th percentile, and the end a multiple of it. The"
+                + " valid patterns are by default drawn for it from the configuration in the net's provenance, as"
+                + " training.deadZone draws them in a run; with --data, those of the file's validation split (see"
+                + " docs/valid-poses.md).")
 final class CalibrateCommand implements Callable<Integer> {
 
     @Spec
