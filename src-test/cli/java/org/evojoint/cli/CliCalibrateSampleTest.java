@@ -1,6 +1,7 @@
 package org.evojoint.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -9,8 +10,11 @@ import com.fasterxml.jackson.databind.JsonNode;
 
 import org.evojoint.config.ConfigReader;
 import org.evojoint.config.RunConfig;
+import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.PatternSet;
+import org.evojoint.dataset.Split;
 import org.evojoint.experiment.DeadZoneCalibration;
 import org.evojoint.experiment.TrainingRun;
 import org.evojoint.metrics.DeadZone;
@@ -108,6 +112,49 @@ class CliCalibrateSampleTest {
             assertThat(r.out()).contains("valid validation patterns or 4 times their 90th, whichever is lower;"
                     + " times 2)");
         }
+    }
+
+    @Test
+    void saysWhenTheTailCapBindsAndHowManyValidPatternsTheZoneLeavesTurned() {
+        // a validation split made to have a tail: 190 copies of the valid pattern the net turns least, and 10 of the
+        // invalid pattern it turns most, marked valid (a net wrong on part of the valid region: this small net turns
+        // its valid patterns too evenly for a tail), so that the 99.5th percentile is the largest turn, the cap (4
+        // times the 90th, the least turn) binds, and those 5 % are beyond the zone's end
+        NetFile net = NetFile.read(zoned).withDeadZone(DeadZone.NONE);
+        Dataset data = DatasetCsv.read(csv);
+        PatternSet v = data.validation();
+        boolean[] all = new boolean[v.size()];
+        java.util.Arrays.fill(all, true);
+        double[] turns = DeadZoneCalibration.validTurns(net, PatternSet.of(v.inputs(), v.targets(), all));
+        int least = -1, most = -1;
+        for (int i = 0; i < v.size(); i++) {
+            least = v.valid(i) && (least < 0 || turns[i] < turns[least]) ? i : least;
+            most = !v.valid(i) && (most < 0 || turns[i] > turns[most]) ? i : most;
+        }
+        assertThat(turns[most]).isGreaterThan(2 * DeadZone.TAIL_CAP * turns[least]);
+        PatternSet.Builder tailed = new PatternSet.Builder(200);
+        for (int k = 0; k < 200; k++) {
+            int i = k < 190 ? least : most;
+            tailed.add(v.input(i).toArray(), v.target(least).toArray(), true);
+        }
+        java.util.Map<Split, PatternSet> splits = new java.util.EnumMap<>(Split.class);
+        splits.put(Split.TRAIN, data.train());
+        splits.put(Split.VALIDATION, tailed.build());
+        splits.put(Split.TEST, data.test());
+        Path tailCsv = dir.resolve("tail.csv");
+        DatasetCsv.write(new Dataset(splits, java.util.Map.of()), tailCsv);
+
+        CliRun r = CliRun.of("calibrate", zoned, "--data", tailCsv, "--out", dir.resolve("capped.json"));
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        DeadZone zone = NetFile.read(dir.resolve("capped.json")).deadZone();
+        assertThat(zone.startDeg()).isCloseTo(DeadZone.TAIL_CAP * Math.toDegrees(turns[least]), within(1e-9));
+        assertThat(r.out()).contains(String.format(java.util.Locale.ROOT, "the cap bound: the 99.5-th percentile is"
+                + " %.3f deg, %.1f times the 90th (%.3f deg); 5.00 %% of the valid patterns are turned by more than the"
+                + " zone's end and are left as the network turns them", Math.toDegrees(turns[most]),
+                turns[most] / turns[least], Math.toDegrees(turns[least])));
+        // where it does not bind, nothing is said of it
+        CliRun plainRun = CliRun.of("calibrate", zoned, "--out", dir.resolve("uncapped.json"));
+        assertThat(plainRun.out()).contains("wrote").doesNotContain("the cap bound");
     }
 
     @Test

@@ -199,6 +199,12 @@ class DeadZoneTest {
         assertThat(z.startDeg()).isCloseTo(DeadZone.TAIL_CAP * bulk, within(1e-9));
         assertThat(z.startDeg()).isCloseTo(7.273, within(1e-3));
         assertThat(z.endDeg()).isCloseTo(2 * z.startDeg(), within(1e-9));
+        // the tail it cut off, for telling the user: the percentile, the bulk, and the 10 turns beyond the end
+        DeadZone.Tail tail = DeadZone.tail(turns, 99.5, z).orElseThrow();
+        assertThat(tail.percentileDeg()).isCloseTo(Math.toDegrees(DeadZone.percentile(turns, 99.5)), within(1e-9));
+        assertThat(tail.bulkDeg()).isCloseTo(bulk, within(1e-9));
+        assertThat(tail.shareBeyond()).isEqualTo(0.01);
+        assertThat(DeadZone.tail(turns, 98, DeadZone.calibrate(turns, 98, 2))).isEmpty();
         // below the cap the percentile stands: 99 % of these turns are the bulk's, and its 99th percentile is in it
         assertThat(DeadZone.calibrate(turns, 98, 2).startDeg()).isCloseTo(Math.toDegrees(
                 DeadZone.percentile(turns, 98)), within(1e-9)).isLessThan(2);
@@ -208,5 +214,6 @@ class DeadZoneTest {
             zeros[i] = Math.toRadians(1);
         }
         assertThat(DeadZone.calibrate(zeros, 99.5, 2).startDeg()).isCloseTo(1, within(1e-9));
+        assertThat(DeadZone.tail(zeros, 99.5, DeadZone.calibrate(zeros, 99.5, 2))).isEmpty();
     }
 }

@@ -125,8 +125,9 @@ final class CalibrateCommand implements Callable<Integer> {
             source = valid + (valid == 1 ? " valid validation pattern" : " valid validation patterns");
         }
         DeadZone zone;
+        double[] turns = DeadZoneCalibration.validTurns(nf, set);
         try {
-            zone = DeadZoneCalibration.of(nf, set, percentile, ratio);
+            zone = DeadZone.calibrate(turns, percentile, ratio);
         } catch (IllegalArgumentException e) {
             throw new CliException(ExitCodes.BAD_INPUT, (data != null ? data : net) + ": " + e.getMessage());
         }
@@ -139,8 +140,14 @@ final class CalibrateCommand implements Callable<Integer> {
         calibrated.write(out);
         PrintWriter w = spec.commandLine().getOut();
         w.printf(Locale.ROOT, "dead zone %s to %s deg (the %s-th percentile of the turns of %s or %s times their"
-                + " 90th, whichever is lower; times %s)%nwrote %s%n", zone.startDeg(), zone.endDeg(),
-                EvalReport.plain(percentile), source, EvalReport.plain(DeadZone.TAIL_CAP), EvalReport.plain(ratio), out);
+                + " 90th, whichever is lower; times %s)%n", zone.startDeg(), zone.endDeg(), EvalReport.plain(percentile),
+                source, EvalReport.plain(DeadZone.TAIL_CAP), EvalReport.plain(ratio));
+        DeadZone.tail(turns, percentile, zone).ifPresent(t -> w.printf(Locale.ROOT, "the cap bound: the %s-th"
+                + " percentile is %.3f deg, %.1f times the 90th (%.3f deg); %.2f %% of the valid patterns are turned by"
+                + " more than the zone's end and are left as the network turns them: it is wrong on part of the valid"
+                + " region (see docs/valid-poses.md)%n", EvalReport.plain(percentile), t.percentileDeg(),
+                t.percentileDeg() / t.bulkDeg(), t.bulkDeg(), 100 * t.shareBeyond()));
+        w.printf(Locale.ROOT, "wrote %s%n", out);
         return ExitCodes.OK;
     }
 

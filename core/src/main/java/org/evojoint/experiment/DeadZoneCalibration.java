@@ -99,8 +99,15 @@ public final class DeadZoneCalibration {
      * says without any zone it has ({@link DeadZone#calibrate}, whose refusals it throws).
      */
     public static DeadZone of(NetFile net, PatternSet set, double percentile, double ratio) {
-        return DeadZone.calibrate(validTurns(net.network(), net.target(), net.targetHemisphere(), net.inputMode(),
-                net.limbAxis(), set), percentile, ratio);
+        return DeadZone.calibrate(validTurns(net, set), percentile, ratio);
+    }
+
+    /**
+     * The turns in radians of the network of {@code net}, applied as the file says without any zone it has, of the
+     * valid patterns of {@code set}: what {@link #of(NetFile, PatternSet, double, double)} calibrates on.
+     */
+    public static double[] validTurns(NetFile net, PatternSet set) {
+        return validTurns(net.network(), net.target(), net.targetHemisphere(), net.inputMode(), net.limbAxis(), set);
     }
 
     /**

@@ -1,5 +1,8 @@
 package org.evojoint.metrics;
 
+import java.util.Arrays;
+import java.util.Optional;
+
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.quaternion.QuaternionArrays;
 import org.evojoint.quaternion.Vec3;
@@ -221,6 +224,35 @@ public record DeadZone(double startDeg, double endDeg) {
             throw new IllegalArgumentException("the valid patterns' turns are all 0: no dead zone to calibrate");
         }
         return new DeadZone(start, Math.min(180, start * ratio));
+    }
+
+    /**
+     * Where the {@link #TAIL_CAP} binds on the turns (radians) of valid patterns, in degrees: the
+     * {@code percentile}-th percentile the zone would start at without it, the 90th percentile it caps by, and the
+     * share of the turns above {@code zone}'s end (those the zone leaves as the network turns them); or empty when
+     * the cap does not bind, so that {@link #calibrate} gives the percentile itself. For telling a user that the
+     * network is wrong on some of the valid poses, which no zone can mend.
+     */
+    public static Optional<Tail> tail(double[] validTurnsRad, double percentile, DeadZone zone) {
+        double bulk = percentile(validTurnsRad, 90);
+        double at = percentile(validTurnsRad, percentile);
+        if (!(bulk > 0) || at <= TAIL_CAP * bulk) {
+            return Optional.empty();
+        }
+        double endRad = Math.toRadians(zone.endDeg());
+        long beyond = Arrays.stream(validTurnsRad).filter(t -> t > endRad).count();
+        return Optional.of(new Tail(Math.toDegrees(at), Math.toDegrees(bulk),
+                (double) beyond / validTurnsRad.length));
+    }
+
+    /**
+     * A tail of large turns of valid patterns that the {@link #TAIL_CAP} cut off ({@link #tail}).
+     *
+     * @param percentileDeg the percentile the zone would have started at without the cap
+     * @param bulkDeg       the turns' 90th percentile
+     * @param shareBeyond   the share of the turns above the zone's end, in [0, 1]
+     */
+    public record Tail(double percentileDeg, double bulkDeg, double shareBeyond) {
     }
 
     /**
