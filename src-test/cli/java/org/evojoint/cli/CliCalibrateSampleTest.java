@@ -152,7 +152,20 @@ class CliCalibrateSampleTest {
                 + " %.3f deg, %.1f times the 90th (%.3f deg); 5.00 %% of the valid patterns are turned by more than the"
                 + " zone's end and are left as the network turns them", Math.toDegrees(turns[most]),
                 turns[most] / turns[least], Math.toDegrees(turns[least])));
+        // a run that calibrates on that split says the same: train on the file (the same train split and seed, so
+        // the same network) with "deadZone": {"validPatterns": 0}
+        Path onSplit = CliRun.write(dir, "on-split.json", String.format(CONFIG, 15,
+                ", \"deadZone\": {\"validPatterns\": 0}"));
+        CliRun t = CliRun.of("train", onSplit, "--data", tailCsv, "--out", dir.resolve("t-split"));
+        assertThat(t.exitCode()).as(t.err()).isZero();
+        assertThat(NetFile.read(dir.resolve("t-split").resolve(TrainingRun.NET)).network().parameters())
+                .containsExactly(NetFile.read(zoned).network().parameters());
+        assertThat(t.out()).contains("dead zone " + zone.startDeg() + " to " + zone.endDeg()
+                + " deg (training.deadZone)").contains("the cap bound: the 99.5-th percentile is "
+                + String.format(java.util.Locale.ROOT, "%.3f", Math.toDegrees(turns[most]))).contains("5.00 %");
         // where it does not bind, nothing is said of it
+        assertThat(CliRun.of("train", config, "--out", dir.resolve("t-plain")).out()).contains("dead zone ")
+                .doesNotContain("the cap bound");
         CliRun plainRun = CliRun.of("calibrate", zoned, "--out", dir.resolve("uncapped.json"));
         assertThat(plainRun.out()).contains("wrote").doesNotContain("the cap bound");
     }

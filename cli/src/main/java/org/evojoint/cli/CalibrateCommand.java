@@ -142,11 +142,7 @@ final class CalibrateCommand implements Callable<Integer> {
         w.printf(Locale.ROOT, "dead zone %s to %s deg (the %s-th percentile of the turns of %s or %s times their"
                 + " 90th, whichever is lower; times %s)%n", zone.startDeg(), zone.endDeg(), EvalReport.plain(percentile),
                 source, EvalReport.plain(DeadZone.TAIL_CAP), EvalReport.plain(ratio));
-        DeadZone.tail(turns, percentile, zone).ifPresent(t -> w.printf(Locale.ROOT, "the cap bound: the %s-th"
-                + " percentile is %.3f deg, %.1f times the 90th (%.3f deg); %.2f %% of the valid patterns are turned by"
-                + " more than the zone's end and are left as the network turns them: it is wrong on part of the valid"
-                + " region (see docs/valid-poses.md)%n", EvalReport.plain(percentile), t.percentileDeg(),
-                t.percentileDeg() / t.bulkDeg(), t.bulkDeg(), 100 * t.shareBeyond()));
+        DeadZone.tail(turns, percentile, zone).ifPresent(t -> RunReport.tail(w, percentile, t));
         w.printf(Locale.ROOT, "wrote %s%n", out);
         return ExitCodes.OK;
     }

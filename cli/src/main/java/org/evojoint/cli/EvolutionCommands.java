@@ -7,11 +7,13 @@ import java.util.function.Supplier;
 
 import org.evojoint.config.RunConfig;
 import org.evojoint.evolution.EvolutionListener;
+import org.evojoint.experiment.DeadZoneCalibration;
 import org.evojoint.experiment.EvolutionResult;
 import org.evojoint.experiment.EvolutionRun;
 import org.evojoint.experiment.ResultJson;
 import org.evojoint.experiment.RunDirectory;
 import org.evojoint.io.Json;
+import org.evojoint.netfile.NetFile;
 
 import picocli.CommandLine.Model.CommandSpec;
 
@@ -79,11 +81,12 @@ final class EvolutionCommands {
                 progress.finish();
             }
         }
-        report(spec.commandLine().getOut(), result, dir, json);
+        report(spec.commandLine().getOut(), result, run, json);
         return ExitCodes.OK;
     }
 
-    static void report(PrintWriter out, EvolutionResult r, Path dir, boolean json) {
+    static void report(PrintWriter out, EvolutionResult r, EvolutionRun run, boolean json) {
+        Path dir = run.directory();
         if (json) {
             out.print(Json.write(ResultJson.summary(r)));
             return;
@@ -91,6 +94,8 @@ final class EvolutionCommands {
         out.printf(Locale.ROOT, "best network: generation %d, fitness %.6f, %d hidden nodes, %d links, %d epochs%n",
                 r.bestGeneration(), r.fitness(), r.hidden(), r.links(), r.epochs());
         RunReport.metricsTable(out, r.metrics());
+        RunReport.deadZone(out, run.config(), NetFile.read(dir.resolve(EvolutionRun.BEST_NET)).deadZone(),
+                DeadZoneCalibration.tail(run.config(), r.network(), run.data()));
         out.printf(Locale.ROOT, "%d generations of %d in %s (%d threads)%n", r.generations(), r.population(),
                 Progress.clock(r.wallSeconds()), r.threads());
         out.println("wrote " + dir.resolve(EvolutionRun.BEST_NET) + " and " + dir.resolve(EvolutionRun.SUMMARY));

@@ -38,7 +38,7 @@ final class ResumeCommand implements Callable<Integer> {
                 RunView view = RunView.read(dir);
                 if (view.isComplete()) {
                     spec.commandLine().getErr().println("evojoint: the run in " + dir + " is already complete");
-                    EvolutionCommands.report(spec.commandLine().getOut(), view.result().orElseThrow(), dir, json);
+                    EvolutionCommands.report(spec.commandLine().getOut(), view.result().orElseThrow(), run, json);
                     return ExitCodes.OK;
                 }
             }

@@ -12,6 +12,7 @@ import org.evojoint.dataset.DatasetCsv;
 import org.evojoint.dataset.DatasetGenerator;
 import org.evojoint.dataset.TargetHemisphere;
 import org.evojoint.dataset.TargetKind;
+import org.evojoint.experiment.DeadZoneCalibration;
 import org.evojoint.experiment.ResultJson;
 import org.evojoint.experiment.RunDirectory;
 import org.evojoint.experiment.TrainingRun;
@@ -112,6 +113,8 @@ final class TrainCommand implements Callable<Integer> {
                 summary.hidden(), summary.links(), summary.epochs(),
                 summary.stopped() ? " (stopping error reached)" : "", summary.seconds(), summary.trainingMse());
         RunReport.metricsTable(w, summary.metrics());
+        RunReport.deadZone(w, rc, NetFile.read(out.resolve(TrainingRun.NET)).deadZone(),
+                DeadZoneCalibration.tail(rc, summary.network().foldGains(), d));
         w.println("wrote " + out.resolve(TrainingRun.NET) + " and " + out.resolve(TrainingRun.CURVE));
         return ExitCodes.OK;
     }

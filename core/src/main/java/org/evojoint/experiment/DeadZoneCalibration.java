@@ -1,6 +1,7 @@
 package org.evojoint.experiment;
 
 import java.util.Locale;
+import java.util.Optional;
 
 import org.evojoint.config.ConfigException;
 import org.evojoint.config.DeadZoneSpec;
@@ -78,9 +79,29 @@ public final class DeadZoneCalibration {
             return DeadZone.NONE;
         }
         DeadZoneSpec spec = config.training().deadZone().get();
-        PatternSet set = spec.drawsSample() ? validSample(config.joint(), config.dataset(), spec.validPatterns())
+        return of(spec, config, net, calibrationSet(spec, config, data));
+    }
+
+    /**
+     * Where the {@linkplain DeadZone#TAIL_CAP tail cap} bound on the zone {@link #of(RunConfig, Network, Dataset)}
+     * gives {@code net} ({@link DeadZone#tail}); empty when {@code config} asks for no zone or the cap did not bind.
+     * A run's report says it: the network is wrong on part of the valid region, which no zone mends.
+     */
+    public static Optional<DeadZone.Tail> tail(RunConfig config, Network net, Dataset data) {
+        if (config.training().deadZone().isEmpty()) {
+            return Optional.empty();
+        }
+        DeadZoneSpec spec = config.training().deadZone().get();
+        PatternSet set = calibrationSet(spec, config, data);
+        double[] valid = validTurns(net, config.dataset().target(), config.dataset().targetHemisphere(),
+                config.dataset().inputMode(), config.limbAxis(), set);
+        return DeadZone.tail(valid, spec.percentile(), of(spec, config, net, set));
+    }
+
+    /** The valid patterns {@code spec} calibrates on: its own sample, or the validation split's. */
+    private static PatternSet calibrationSet(DeadZoneSpec spec, RunConfig config, Dataset data) {
+        return spec.drawsSample() ? validSample(config.joint(), config.dataset(), spec.validPatterns())
                 : data.validation();
-        return of(spec, config, net, set);
     }
 
     /** The zone calibrated by {@code spec}'s percentile and ratio on the valid patterns of {@code set}. */
