@@ -39,7 +39,7 @@ class CliFamilyReportTest {
         report = tmp.resolve("report");
         CliRun r = CliRun.of("report", sweep, "--out", report, "--fig5-cells", "0");
         assertThat(r.exitCode()).as(r.err()).isZero();
-        assertThat(r.out()).startsWith("report of 12 of 12 cells: 6 tables, 2 figures, 21 files in " + report);
+        assertThat(r.out()).startsWith("report of 12 of 12 cells: 6 tables, 3 figures, 25 files in " + report);
         joints = Files.readAllLines(report.resolve("family.csv")).stream().skip(1).map(l -> l.split(",")[2])
                 .filter(j -> j.matches("[pc]\\d\\d-.*")).distinct().toList();
         assertThat(joints).hasSize(3);
@@ -58,7 +58,8 @@ class CliFamilyReportTest {
     void theFamilyAndAblationFilesAreWrittenAndIndexed() throws IOException {
         assertThat(CliReportTest.files(report).keySet()).contains("family.csv", "family.md", "ablation.csv",
                 "ablation.md", "fig-family.png", "fig-family.svg", "fig-family.csv", "fig-family.md",
-                "fig-ablation.png", "fig-ablation.svg", "fig-ablation.csv", "fig-ablation.md", "valid-poses.csv",
+                "fig-ablation.png", "fig-ablation.svg", "fig-ablation.csv", "fig-ablation.md", "fig-ablation-paired.png",
+                "fig-ablation-paired.csv", "fig-ablation-paired.md", "valid-poses.csv",
                 "valid-poses.md", "steep.csv", "steep.md");
         String index = Files.readString(report.resolve("index.md"));
         assertThat(index).contains("### The family: per joint and over the joints",

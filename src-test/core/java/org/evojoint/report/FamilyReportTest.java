@@ -149,7 +149,8 @@ class FamilyReportTest {
         assertThat(familyReport.figures()).extracting(Figure::id).containsExactly("fig-family");
         assertThat(ablationReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
                 "valid-poses", "steep", "ablation");
-        assertThat(ablationReport.figures()).extracting(Figure::id).containsExactly("fig-family", "fig-ablation");
+        assertThat(ablationReport.figures()).extracting(Figure::id).containsExactly("fig-family", "fig-ablation",
+                "fig-ablation-paired");
         assertThat(misnamedReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
                 "valid-poses", "steep");
         assertThat(ablationReport.introduction()).contains("(labelled: `joint` for `limb`, `constraint`;"
@@ -389,5 +390,37 @@ class FamilyReportTest {
         assertThat(f.levels()).extracting(Figure.Level::y).containsExactly(f.series().get(0).points().get(0).y(),
                 f.series().get(1).points().get(0).y());
         assertThat(f.caption()).contains("standard error of that mean over the joints");
+    }
+
+    @Test
+    void thePairedFigureIsEachChoicesMeanDifferenceFromTheBaselineWithItsPairedStandardError() {
+        List<Cell> cells = cells(ablation);
+        Figure f = ReportBuilderTest.figure(ablationReport, "fig-ablation-paired");
+        assertThat(f.x().categories()).containsExactly("inheritance=lamarckian");
+        assertThat(f.series()).extracting(Figure.Series::name).containsExactly("cones", "polygons", "all");
+        // by hand: lamarckian minus darwinian, joint by joint and repeat by repeat (they share the dataset seed)
+        List<Double> all = new java.util.ArrayList<>(), polygons = new java.util.ArrayList<>();
+        for (String j : joints(cells)) {
+            for (Cell lam : of(cells, j, "lamarckian")) {
+                Cell dar = of(cells, j, "darwinian").stream().filter(c -> c.repeat() == lam.repeat()).findFirst()
+                        .orElseThrow();
+                assertThat(dar.datasetSeed()).isEqualTo(lam.datasetSeed());
+                all.add(lam.endpoint() - dar.endpoint());
+                if (lam.type().equals("polygon")) {
+                    polygons.add(lam.endpoint() - dar.endpoint());
+                }
+            }
+        }
+        assertThat(all).hasSize(6);
+        Figure.Point a = f.series().get(2).points().get(0);
+        assertThat(a.y()).isCloseTo(mean(all), within(1e-15));
+        assertThat(a.yError()).isCloseTo(sd(all) / Math.sqrt(6), within(1e-15));
+        Figure.Point p = f.series().get(1).points().get(0);
+        assertThat(p.y()).isCloseTo(mean(polygons), within(1e-15));
+        assertThat(p.yError()).isCloseTo(sd(polygons) / Math.sqrt(polygons.size()), within(1e-15));
+        assertThat(f.levels()).extracting(Figure.Level::y).containsExactly(0.0);
+        // the three series apart at the choice, "all" in the middle
+        assertThat(f.series()).extracting(s -> s.points().get(0).x()).containsExactly(-0.2, 0.0, 0.2);
+        assertThat(f.caption()).contains("paired standard error");
     }
 }

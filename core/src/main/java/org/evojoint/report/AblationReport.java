@@ -21,7 +21,11 @@ import org.evojoint.report.FamilyCells.Measure;
  *       dataset seed): its mean, sample sd and paired standard error {@code sd / sqrt(pairs)}, the joints with a
  *       pair and those whose mean difference is below zero (the choice better);</li>
  *   <li>the figure {@code fig-ablation}: the choices on x, the family-mean endpoint error per group with the
- *       standard error of that mean over the joints as error bar, the baseline's as levels.</li>
+ *       standard error of that mean over the joints as error bar, the baseline's as levels;</li>
+ *   <li>the figure {@code fig-ablation-paired}: the choices but the baseline on x, the mean paired difference
+ *       with its paired standard error as error bar, of all the joints and, where the family has both kinds, of
+ *       the cones and of the polygons, zero as the level. The like-for-like comparison: the joints' spread, which
+ *       the first figure's bars show, is in both sides of a pair and cancels.</li>
  * </ul>
  */
 final class AblationReport {
@@ -191,5 +195,54 @@ final class AblationReport {
                 + " family means. All evojoint's.",
                 Figure.Axis.categorical("choice", names), Figure.Axis.linear("endpoint error (family mean)"), null,
                 series, List.of(), levels);
+    }
+
+    /** The paired figure, or null when there is no baseline or no other choice with a pair. */
+    static Figure pairedFigure(FamilyCells f) {
+        Choice baseline = baseline(f);
+        if (baseline == null || f.choices().size() < 2) {
+            return null;
+        }
+        List<Choice> others = f.choices().subList(1, f.choices().size());
+        List<String> names = others.stream().map(Choice::label).toList();
+        List<Group> kinds = f.groups().stream().filter(g -> g != Group.ALL).toList();
+        if (kinds.isEmpty()) {
+            return null;
+        }
+        // the kinds apart only where there are two; with one, "all" is that kind
+        List<Group> groups = kinds.size() > 1 ? f.groups() : List.of(Group.ALL);
+        List<Figure.Series> series = new ArrayList<>();
+        int pairs = 0;
+        for (int gi = 0; gi < groups.size(); gi++) {
+            Group g = groups.get(gi);
+            double offset = groups.size() == 1 ? 0 : (gi - (groups.size() - 1) / 2.0) * 0.2;
+            List<Figure.Point> points = new ArrayList<>();
+            for (int ci = 0; ci < others.size(); ci++) {
+                Pairs p = Pairs.of(others.get(ci), baseline, g);
+                if (!p.differences().isEmpty()) {
+                    points.add(new Figure.Point(ci + offset, p.stats().mean(), p.standardError(), ""));
+                    pairs += g == Group.ALL ? p.differences().size() : 0;
+                }
+            }
+            series.add(new Figure.Series(groups.size() == 1 ? kinds.get(0).label : g.label, false,
+                    Figure.Style.SCATTER, points));
+        }
+        if (pairs == 0) {
+            return null;
+        }
+        return new Figure("fig-ablation-paired", "Ablation: each choice's paired difference from the baseline",
+                "Per choice but the baseline (x, in the sweep's order): the mean over its pairs of the test split's"
+                + " endpoint error (normalised output) minus the baseline's, a pair being a joint and repeat where"
+                + " both cells are complete (they share the repeat's dataset seed, so the same validation and test"
+                + " orientations); below zero the choice is better. Error bars are the paired standard error, the"
+                + " differences' sample standard deviation over the square root of their number (none for a single"
+                + " pair), which treats the pairs as independent. " + (groups.size() == 1 ? "Over the sweep's "
+                + kinds.get(0).label + " of the family." : "Over all the joints, and over the cones and the"
+                + " polygons apart, the three series set a little apart.") + " The like-for-like comparison: the"
+                + " joints' spread, which the error bars of `fig-ablation` show, is in both sides of a pair. The"
+                + " `ablation` table gives the numbers. All evojoint's.",
+                Figure.Axis.categorical("choice", names),
+                Figure.Axis.linear("endpoint error difference, choice - baseline"), null, series, List.of(),
+                List.of(new Figure.Level(0, "baseline")));
     }
 }

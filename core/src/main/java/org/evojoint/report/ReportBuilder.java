@@ -73,6 +73,10 @@ public final class ReportBuilder {
             if (family.ablation()) {
                 tables.add(AblationReport.table(family));
                 figures.add(AblationReport.figure(family));
+                Figure paired = AblationReport.pairedFigure(family);
+                if (paired != null) {
+                    figures.add(paired);
+                }
             }
         }
         figures.addAll(PositionFigures.of(sweep, combos.subList(0, Math.min(fig5Combinations, combos.size())), data));
