@@ -65,12 +65,12 @@ class NetworkCorrectorTest {
         SplittableRandom rnd = new SplittableRandom(61);
         int n = 700; // several tiles and a partial one
         double[][] q = rotations(rnd, n);
-        for (int k = 0; k < 8; k++) {
+        for (int k = 0; k < 12; k++) {
             Rng rng = Rng.seeded(k);
             Topology t = Nets.randomTopology(rng, 1 + k, 0.6, k % 2 == 0);
             Network net = Network.of(t, Nets.randomParams(t, 2, rng));
             TargetKind target = TargetKind.values()[k % 3];
-            InputMode mode = InputMode.values()[(k / 2) % 2];
+            InputMode mode = InputMode.values()[(k / 2) % 3];
             NetFile nf = new NetFile(net, target, mode, k < 4 ? Vec3.Y : new Vec3(0.2, 1, -0.3), k % 3 == 0 ? POLYGON
                     : new ConstraintConfig.Cone(k < 4 ? Vec3.Y : new Vec3(0.2, 1, -0.3), 25), null);
             NetworkCorrector batch = new NetworkCorrector(nf), single = new NetworkCorrector(nf);

@@ -87,4 +87,57 @@ class InputModeTest {
             }
         }
     }
+
+    @Test
+    void directionModeFeedsTheLimbDirectionOfTheSwingAndAppliesToTheSwing() {
+        SplittableRandom rnd = new SplittableRandom(8);
+        Vec3 a = new Vec3(0.2, 0.9, -0.3).normalize();
+        int n = 500;
+        double[][] q = new double[4][n];
+        for (int i = 0; i < n; i++) {
+            Quaternion r = Sampling.rotation(rnd);
+            for (int c = 0; c < 4; c++) {
+                q[c][i] = r.toArray()[c];
+            }
+        }
+        double[][] ref = new double[4][n], swings = new double[4][n];
+        InputMode.DIRECTION.netInputs(q, n, a, ref);
+        InputMode.SWING.netInputs(q, n, a, swings);
+        assertThat(ref).as("the reference input is the swing, bit for bit").isDeepEqualTo(swings);
+        double[][] fed = InputMode.DIRECTION.encode(ref, n, a);
+        double[] one = new double[4];
+        for (int i = 0; i < n; i++) {
+            Quaternion orientation = new Quaternion(q[0][i], q[1][i], q[2][i], q[3][i]);
+            Vec3 u = orientation.rotate(a);
+            assertThat(fed[0][i]).isZero();
+            assertThat(new Vec3(fed[1][i], fed[2][i], fed[3][i]).distanceTo(u)).as("q a q*").isLessThan(1e-14);
+            // the single path gives the batch path's bits
+            InputMode.DIRECTION.netInput(q[0][i], q[1][i], q[2][i], q[3][i], a, one, 0);
+            InputMode.DIRECTION.encode(one, 0, a, one, 0);
+            assertThat(one).containsExactly(fed[0][i], fed[1][i], fed[2][i], fed[3][i]);
+        }
+        // the other modes feed the reference itself, not a copy
+        assertThat(InputMode.SWING.encode(ref, n, a)).isSameAs(ref);
+        assertThat(InputMode.QUATERNION.encode(q, n, a)).isSameAs(q);
+    }
+
+    @Test
+    void directionModesTrainingPatternsAreTheSwingModesWithTheirInputsEncoded() {
+        Joint joint = new Joint(Limb.along(Vec3.Y), PolygonConstraint.of(Vec3.Y, java.util.List.of(
+                new Vec3(0.5, 1, 0.5), new Vec3(-0.5, 1, 0.5), new Vec3(-0.5, 1, -0.5), new Vec3(0.5, 1, -0.5))));
+        for (TargetKind target : TargetKind.values()) {
+            PatternSet set = DatasetGenerator.generate(joint, new DatasetSpec(new SamplerSpec.Uniform(), 300, 0, 0,
+                    HemisphereMode.AS_SAMPLED, target, java.util.OptionalDouble.empty(), 5)).train();
+            PatternSet swing = InputMode.SWING.trainingSet(set, target, Vec3.Y);
+            PatternSet ref = InputMode.DIRECTION.trainingSet(set, target, Vec3.Y);
+            assertThat(ref).isEqualTo(swing);
+            PatternSet fed = InputMode.DIRECTION.fed(ref, Vec3.Y);
+            assertThat(fed.targets()).isDeepEqualTo(swing.targets());
+            assertThat(fed.inputs()).isDeepEqualTo(InputMode.DIRECTION.encode(swing.inputs(), swing.size(), Vec3.Y));
+            for (int i = 0; i < fed.size(); i++) {
+                assertThat(fed.valid(i)).isEqualTo(set.valid(i));
+            }
+            assertThat(InputMode.SWING.fed(swing, Vec3.Y)).isSameAs(swing);
+        }
+    }
 }

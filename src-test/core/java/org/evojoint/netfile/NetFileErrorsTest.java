@@ -70,8 +70,11 @@ class NetFileErrorsTest {
                 bad("wrong format", "not an evojoint net file (\"format\" is \"evojoint-config\"",
                         d -> d.put("format", "evojoint-config")),
                 bad("no format", "\"format\" is missing", d -> d.remove("format")),
-                bad("version 6", "net format version 6 is not supported (this evojoint reads versions 1 to 5)",
-                        d -> d.put("version", 6)),
+                bad("version 7", "net format version 7 is not supported (this evojoint reads versions 1 to 6)",
+                        d -> d.put("version", 7)),
+                bad("a direction input in a version-5 file", "io.inputMode: \"direction\" needs net format version"
+                        + " 6, the file is version 5", d -> ((ObjectNode) d.put("version", 5).get("io"))
+                                .put("inputMode", "direction")),
                 bad("an endpoint target in a version-4 file", "io.target: \"endpoint\" needs net format version 5,"
                         + " the file is version 4", d -> ((ObjectNode) d.put("version", 4).get("io"))
                                 .put("target", "endpoint")),
@@ -100,10 +103,10 @@ class NetFileErrorsTest {
                 bad("version 0", "net format version 0 is not supported", d -> d.put("version", 0)),
                 bad("an input mode in a version-1 file", "io.inputMode: unknown key",
                         d -> d.put("version", 1)),
-                bad("an unknown input mode", "io.inputMode: must be one of swing, quaternion, got \"twist\"",
+                bad("an unknown input mode", "io.inputMode: must be one of swing, quaternion, direction, got \"twist\"",
                         d -> ((ObjectNode) d.get("io")).put("inputMode", "twist")),
                 bad("an input mode that is not a string",
-                        "io.inputMode: must be a string (\"swing\" or \"quaternion\"), got 1",
+                        "io.inputMode: must be a string (\"swing\", \"quaternion\", \"direction\"), got 1",
                         d -> ((ObjectNode) d.get("io")).put("inputMode", 1)),
                 bad("version that wraps to 1 as an int", "version 4294967297 is not supported",
                         d -> d.put("version", 4294967297L)),

@@ -42,7 +42,8 @@ class NetFileInputModeTest {
 
             ObjectNode doc = (ObjectNode) Json.parse(Files.readString(f));
 
-            assertThat(doc.get("version").asInt()).isEqualTo(2);
+            // a direction net is version 6, the mode's label being new there; the others as before it
+            assertThat(doc.get("version").asInt()).isEqualTo(mode == InputMode.DIRECTION ? 6 : 2);
             assertThat(doc.get("io").get("inputMode").asText()).isEqualTo(mode.label());
             assertThat(NetFile.read(f)).isEqualTo(net(mode));
         }

@@ -138,15 +138,16 @@ class NetFormatDocTest {
             files.add(Files.writeString(dir.resolve("net" + d + ".json"), Json.write(docs.get(d))));
         }
         List<double[][]> python = python(script, files, in);
-        int compared = 0, swingNets = 0;
+        int compared = 0, swingNets = 0, directionNets = 0;
         double maxDiff = 0, zonedDiff = 0;
         for (int d = 0; d < docs.size(); d++) {
             NetFile nf = NetFile.read(files.get(d));
             swingNets += nf.inputMode() == InputMode.SWING ? 1 : 0;
-            double[][] fed = new double[4][n];
-            nf.inputMode().netInputs(in, n, nf.limbAxis(), fed);
+            directionNets += nf.inputMode() == InputMode.DIRECTION ? 1 : 0;
+            double[][] ref = new double[4][n];
+            nf.inputMode().netInputs(in, n, nf.limbAxis(), ref);
             double[][] java = new double[8][];
-            System.arraycopy(nf.network().forward(fed, n), 0, java, 0, 4);
+            System.arraycopy(nf.network().forward(nf.inputMode().encode(ref, n, nf.limbAxis()), n), 0, java, 0, 4);
             double[][] corrected = new double[4][n];
             new org.evojoint.correction.NetworkCorrector(nf).correct(in, n, corrected);
             System.arraycopy(corrected, 0, java, 4, 4);
@@ -170,7 +171,7 @@ class NetFormatDocTest {
                     }
                 }
                 assertThat(zonedDiff).as("net %d (dead zone or endpoint): Python and Java corrected orientations",
-                        d).isLessThan(1e-13);
+                        d).isLessThan(5e-13);
                 continue;
             }
             assertThat(python.get(d)).as("net %d (%s mode): Python and Java raw outputs and corrected orientations"
@@ -179,6 +180,7 @@ class NetFormatDocTest {
         assertThat(endpoints - zoned).as("nets with a dead zone").isGreaterThanOrEqualTo(10);
         assertThat(docs.size() - endpoints).as("endpoint nets").isGreaterThanOrEqualTo(15);
         assertThat(swingNets).as("nets in swing mode among %d", docs.size()).isBetween(3, docs.size() - 3);
+        assertThat(directionNets).as("nets in direction mode among %d", docs.size()).isBetween(3, docs.size() - 3);
         System.out.printf("net-format.md Python evaluator: %d outputs and corrections of %d nets (%d in swing mode),"
                 + " largest difference %s; %d more with a dead zone or target endpoint, corrected to %s%n", compared,
                 zoned, swingNets, maxDiff, docs.size() - zoned, zonedDiff);

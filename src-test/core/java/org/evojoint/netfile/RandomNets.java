@@ -121,7 +121,7 @@ final class RandomNets {
         TargetKind target = rnd.nextBoolean() ? TargetKind.CORRECTION : TargetKind.CORRECTED;
         // from a draw already made, so that the other nets these streams give stay as they were
         TargetHemisphere sheet = (seed & 1) == 0 ? TargetHemisphere.INPUT : TargetHemisphere.CANONICAL;
-        return new NetFile(net, target, sheet, rnd.nextBoolean() ? InputMode.SWING : InputMode.QUATERNION, axis, c,
+        return new NetFile(net, target, sheet, InputMode.values()[rnd.nextInt(InputMode.values().length)], axis, c,
                 prov);
     }
 

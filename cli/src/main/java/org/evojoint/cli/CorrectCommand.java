@@ -105,7 +105,7 @@ final class CorrectCommand implements Callable<Integer> {
         warn(domain.warning(net.toString()));
         PrintWriter pw = spec.commandLine().getOut();
         if (json) {
-            pw.print(Json.write(CorrectReport.json(c, q0)));
+            pw.print(Json.write(CorrectReport.json(c, q0, nf)));
         } else {
             CorrectReport.print(pw, "correction of " + q0 + " by " + net, nf, c, q0);
         }

@@ -29,6 +29,9 @@ final class CorrectReport {
                 c.input().equals(given) ? "" : " (normalised)");
         if (c.inputMode() == InputMode.SWING) {
             w.printf(Locale.ROOT, "  %-22s %s%n", "network input (swing)", q(c.netInput()));
+        } else if (c.inputMode() == InputMode.DIRECTION) {
+            w.printf(Locale.ROOT, "  %-22s %s%n", "swing", q(c.netInput()));
+            w.printf(Locale.ROOT, "  %-22s %s%n", "network input (limb)", q(c.fed(nf.limbAxis())));
         }
         w.printf(Locale.ROOT, "  %-22s %s%n", "network output (raw)", q(c.output()));
         w.printf(Locale.ROOT, "  %-22s %s%n", "correction, network", q(c.netCorrection()));
@@ -49,13 +52,16 @@ final class CorrectReport {
         return String.format(Locale.ROOT, "(%+.8f, %+.8f, %+.8f, %+.8f)", q.w(), q.x(), q.y(), q.z());
     }
 
-    static ObjectNode json(CorrectionComparison c, Quaternion given) {
+    static ObjectNode json(CorrectionComparison c, Quaternion given, NetFile nf) {
         ObjectNode o = JsonNodeFactory.instance.objectNode();
         o.set("given", array(given));
         o.set("input", array(c.input()));
         o.put("target", c.target().label());
         o.put("inputMode", c.inputMode().label());
-        o.set("networkInput", array(c.netInput()));
+        o.set("networkInput", array(c.fed(nf.limbAxis())));
+        if (c.inputMode() == InputMode.DIRECTION) {
+            o.set("swing", array(c.netInput()));
+        }
         o.set("output", array(c.output()));
         ObjectNode net = o.putObject("network");
         net.set("correction", array(c.netCorrection()));

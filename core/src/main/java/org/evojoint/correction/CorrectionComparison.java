@@ -5,6 +5,7 @@ import org.evojoint.dataset.InputMode;
 import org.evojoint.dataset.TargetKind;
 import org.evojoint.metrics.Metrics;
 import org.evojoint.quaternion.Quaternion;
+import org.evojoint.quaternion.Vec3;
 
 /**
  * One orientation corrected by a network and exactly. The network's output is applied as {@link Metrics} applies
@@ -14,7 +15,8 @@ import org.evojoint.quaternion.Quaternion;
  * @param input            the unit orientation {@code q}
  * @param target           what the network outputs
  * @param inputMode        what the network is fed for {@code q}
- * @param netInput         what it was fed: {@code q}, or its swing {@code s}
+ * @param netInput         the reference input the output is applied to ({@link InputMode#netInput}): {@code q},
+ *                         or its swing {@code s}; what the network was fed is {@link #fed}
  * @param output           the raw network output
  * @param netCorrection    the network's correction {@code k}: its unit output {@code o} (target
  *                         {@code correction}), or {@code o} times the inverse of the network's input (target
@@ -37,4 +39,11 @@ public record CorrectionComparison(Quaternion input, TargetKind target, InputMod
                                    Quaternion output, Quaternion netCorrection, Quaternion netCorrected,
                                    Correction exact, double angleDeg, double endpointDistance, double turnDeg,
                                    double thresholdDeg, boolean networkInvalid) {
+
+    /** What the network was fed for {@link #netInput}: it, or in direction mode its limb direction about {@code limbAxis}. */
+    public Quaternion fed(Vec3 limbAxis) {
+        double[] r = netInput.toArray();
+        inputMode.encode(r, 0, limbAxis, r, 0);
+        return Quaternion.of(r, 0);
+    }
 }

@@ -59,8 +59,12 @@ public final class NetworkCorrector {
     private final DeadZone zone;
     private final double[] o = new double[4];
     private final double[] s = new double[4];
+    /** What the network is fed for {@link #s}: {@code s} itself, or its limb direction (direction mode). */
+    private final double[] e = new double[4];
     private final double[] corrected = new double[4];
     private double[][] fed = new double[4][0];
+    /** The encoded {@link #fed} in direction mode ({@link InputMode#encode}); {@code fed} itself otherwise. */
+    private double[][] enc = fed;
     private double[][] raw = new double[4][0];
 
     /** A corrector for {@code net}, classifying with the default threshold ({@link Metrics#DEFAULT_THRESHOLD_DEG}). */
@@ -174,7 +178,8 @@ public final class NetworkCorrector {
     /** One unit orientation corrected by the network, through the query evaluator. */
     public Quaternion correct(Quaternion q) {
         mode.netInput(q.w(), q.x(), q.y(), q.z(), axis, s, 0);
-        query.evaluate(s, 0, o, 0);
+        mode.encode(s, 0, axis, e, 0);
+        query.evaluate(e, 0, o, 0);
         Metrics.unitOutput(o, s[0], s[1], s[2], s[3], axis, target);
         zone.applyToOutput(o, s[0], s[1], s[2], s[3], axis, target);
         Metrics.networkCorrected(o, q.w(), q.x(), q.y(), q.z(), s[0], s[1], s[2], s[3], axis, target, corrected);
@@ -185,20 +190,26 @@ public final class NetworkCorrector {
     /** One unit orientation corrected by the network (through the query evaluator) and exactly. */
     public CorrectionComparison compare(Quaternion q) {
         mode.netInput(q.w(), q.x(), q.y(), q.z(), axis, s, 0);
+        mode.encode(s, 0, axis, e, 0);
         double[] r = new double[4];
-        query.evaluate(s, 0, r, 0);
+        query.evaluate(e, 0, r, 0);
         return comparison(q, Quaternion.of(s, 0), r);
     }
 
-    /** The network inputs of the first {@code n} orientations into {@code fed}, its raw outputs into {@code raw}. */
+    /**
+     * The reference inputs of the first {@code n} orientations into {@code fed}, what the network is fed for them
+     * into {@code enc}, its raw outputs into {@code raw}.
+     */
     private void forward(double[][] q, int n) {
         if (fed[0].length < n) {
             int cap = Math.max(n, 2 * fed[0].length);
             fed = new double[4][cap];
             raw = new double[4][cap];
+            enc = mode == InputMode.DIRECTION ? new double[4][cap] : fed;
         }
         mode.netInputs(q, n, axis, fed);
-        kernel.forward(params, fed, n, raw);
+        mode.encodeInto(fed, n, axis, enc);
+        kernel.forward(params, enc, n, raw);
     }
 
     /** Row {@code i} of the last forward pass applied to {@code q}: into {@link #corrected}. */

@@ -39,8 +39,9 @@ public record TrainingDomain(boolean known, double minTwistDeg, double maxTwistD
 
     /** The domain of {@code net}'s training. */
     public static TrainingDomain of(NetFile net) {
-        if (net.inputMode() == InputMode.SWING) {
-            return new TrainingDomain(true, -180, 180, true, "any orientation, fed as its swing");
+        if (net.inputMode() != InputMode.QUATERNION) {
+            return new TrainingDomain(true, -180, 180, true, net.inputMode() == InputMode.SWING
+                    ? "any orientation, fed as its swing" : "any orientation, fed as its limb direction");
         }
         JsonNode config = net.provenance().get("config");
         if (config == null || !config.isObject()) {

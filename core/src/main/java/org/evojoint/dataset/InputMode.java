@@ -14,8 +14,19 @@ import org.evojoint.quaternion.Vec3;
  * {@code s} (the swing-twist decomposition {@code q = s t} about the limb axis {@code a}, {@code t} a twist about
  * {@code a}, {@code s} taken with {@code w >= 0}) puts the endpoint in the same place. So the correction of
  * {@code q} is the correction of {@code s}: a network that learnt corrections of swings corrects any orientation
- * when it is shown the swing. {@link #SWING} does that; {@link #QUATERNION} shows it {@code q} itself, the paper's
- * raw input, which is only meaningful for orientations like those it was trained on.
+ * when it is shown the swing. {@link #SWING} does that; {@link #DIRECTION} shows it the limb direction
+ * {@code u = s a s*} the swing puts the limb in, as the pure quaternion {@code (0, u)}; {@link #QUATERNION} shows
+ * it {@code q} itself, the paper's raw input, which is only meaningful for orientations like those it was trained
+ * on.
+ *
+ * <p>Each mode has a <em>reference</em> input, {@link #netInput}: {@code q} itself, or its swing {@code s} in swing
+ * and direction mode. The outputs are applied to the reference ({@code k = o s*} for target {@code corrected},
+ * {@code u} the reference's endpoint for target {@code endpoint}), and {@link #trainingSet} gives the patterns of
+ * reference inputs with their targets; what the network is fed is {@link #encode} of the reference: the reference
+ * itself, or in direction mode {@code (0, s a s*)}. The swing and its direction determine each other (but at
+ * {@code u = -a}, where neither is unique), so direction mode changes what the network sees, not what it is asked:
+ * the map {@code u -> b} of target {@code endpoint} is the identity inside the region, which a network with
+ * links from its inputs to its outputs holds exactly, where from {@code s} it is a quadratic function.
  *
  * <p>How the output is applied in swing mode (docs/net-format.md): with target {@code correction} the unit
  * output {@code o} is the correction {@code k} and the corrected orientation is {@code k q}; with target
@@ -28,7 +39,12 @@ public enum InputMode implements Labeled {
     /** The swing of {@code q} about the limb axis, on the hemisphere {@code w >= 0}; the default for new nets. */
     SWING("swing"),
     /** {@code q} unchanged: the paper's input; what a net file without {@code io.inputMode} means. */
-    QUATERNION("quaternion");
+    QUATERNION("quaternion"),
+    /**
+     * The limb direction {@code u = s a s*} (the endpoint of {@code q}, computed from its swing {@code s}) as the
+     * pure quaternion {@code (0, u)}; the reference input is the swing, as in {@link #SWING}.
+     */
+    DIRECTION("direction");
 
     /**
      * A component along the limb axis at most this large is rounding, not twist (a twist of at most 2e-12
@@ -59,11 +75,12 @@ public enum InputMode implements Labeled {
     }
 
     /**
-     * Writes the network input for {@code q = (w, x, y, z)} to {@code out[off..off+3]}: {@code q} itself, or its
-     * swing about the unit axis {@code a} ({@link #swing}).
+     * Writes the reference input for {@code q = (w, x, y, z)} to {@code out[off..off+3]}: {@code q} itself, or its
+     * swing about the unit axis {@code a} ({@link #swing}) in swing and direction mode. What the network is fed is
+     * its {@link #encode}.
      */
     public void netInput(double w, double x, double y, double z, Vec3 a, double[] out, int off) {
-        if (this == SWING) {
+        if (this != QUATERNION) {
             swing(w, x, y, z, a.x(), a.y(), a.z(), out, off);
         } else {
             out[off] = w;
@@ -73,7 +90,7 @@ public enum InputMode implements Labeled {
         }
     }
 
-    /** The network inputs for the first {@code n} orientations {@code q[c][i]} into {@code out[c][i]}. */
+    /** The reference inputs ({@link #netInput}) of the first {@code n} orientations {@code q[c][i]} into {@code out[c][i]}. */
     public void netInputs(double[][] q, int n, Vec3 a, double[][] out) {
         double[] q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
         double[] o0 = out[0], o1 = out[1], o2 = out[2], o3 = out[3];
@@ -93,6 +110,71 @@ public enum InputMode implements Labeled {
             o2[i] = s[2];
             o3[i] = s[3];
         }
+    }
+
+    /**
+     * What the network is fed for the reference input {@code r[off..off+3]} ({@link #netInput}), into
+     * {@code out[outOff..outOff+3]}: the reference itself, or in direction mode {@code (0, r a r*)}, rotated as
+     * {@link QuaternionArrays#rotate} rotates (docs/net-format.md). {@code out} may be {@code r} at the same offset.
+     */
+    public void encode(double[] r, int off, Vec3 a, double[] out, int outOff) {
+        if (this != DIRECTION) {
+            if (out != r || outOff != off) {
+                System.arraycopy(r, off, out, outOff, 4);
+            }
+            return;
+        }
+        QuaternionArrays.rotate(r[off], r[off + 1], r[off + 2], r[off + 3], a.x(), a.y(), a.z(), out, outOff + 1);
+        out[outOff] = 0;
+    }
+
+    /**
+     * What the network is fed for the first {@code n} reference inputs {@code r[c][i]}: {@code r} itself (not a
+     * copy) but in direction mode, where a new {@code [4][n]} array of {@code (0, r a r*)}.
+     */
+    public double[][] encode(double[][] r, int n, Vec3 a) {
+        if (this != DIRECTION) {
+            return r;
+        }
+        double[][] out = new double[4][n];
+        encodeInto(r, n, a, out);
+        return out;
+    }
+
+    /** {@link #encode(double[][], int, Vec3)} into {@code out} ({@code [4][>= n]}), which may be {@code r}. */
+    public void encodeInto(double[][] r, int n, Vec3 a, double[][] out) {
+        if (this != DIRECTION) {
+            if (out != r) {
+                for (int c = 0; c < 4; c++) {
+                    System.arraycopy(r[c], 0, out[c], 0, n);
+                }
+            }
+            return;
+        }
+        double ax = a.x(), ay = a.y(), az = a.z();
+        double[] u = new double[3];
+        for (int i = 0; i < n; i++) {
+            QuaternionArrays.rotate(r[0][i], r[1][i], r[2][i], r[3][i], ax, ay, az, u, 0);
+            out[0][i] = 0;
+            out[1][i] = u[0];
+            out[2][i] = u[1];
+            out[3][i] = u[2];
+        }
+    }
+
+    /**
+     * The patterns a network of this mode is trained on: {@code ref}'s ({@link #trainingSet}) with their inputs
+     * {@linkplain #encode encoded}, targets and validity kept; {@code ref} itself but in direction mode.
+     */
+    public PatternSet fed(PatternSet ref, Vec3 a) {
+        if (this != DIRECTION) {
+            return ref;
+        }
+        boolean[] valid = new boolean[ref.size()];
+        for (int i = 0; i < valid.length; i++) {
+            valid[i] = ref.valid(i);
+        }
+        return PatternSet.of(encode(ref.inputs(), ref.size(), a), ref.targets(), valid);
     }
 
     /**
@@ -126,8 +208,9 @@ public enum InputMode implements Labeled {
     }
 
     /**
-     * The patterns this mode trains a network on, from patterns of orientations {@code q} with their targets:
-     * for {@link #QUATERNION} the set itself; for {@link #SWING}, {@code (s, the target of s)} for each
+     * The patterns of this mode's reference inputs with their targets, from patterns of orientations {@code q}
+     * (what a network is trained on is their {@link #fed}):
+     * for {@link #QUATERNION} the set itself; for {@link #SWING} and {@link #DIRECTION}, {@code (s, the target of s)} for each
      * {@code q}'s swing {@code s}. The correction of {@code s} is that of {@code q} (the same endpoint), so a
      * {@code correction} target stays; a {@code corrected} target {@code T = k q} becomes {@code k s = T q* s},
      * on {@code s}'s side of the hypersphere. Validity stays. When every {@code q} is its own swing (the

@@ -199,7 +199,8 @@ public final class DeadZoneCalibration {
     /** The turns in radians of the network's correction of the valid patterns of {@code set}, without a zone. */
     private static double[] validTurns(Network net, TargetKind target, TargetHemisphere hemisphere, InputMode mode,
                                        Vec3 limbAxis, PatternSet set) {
-        double[][] fed = mode.trainingSet(set, target, hemisphere, limbAxis).inputs();
+        double[][] fed = mode.encode(mode.trainingSet(set, target, hemisphere, limbAxis).inputs(), set.size(),
+                limbAxis);
         double[] turns = Metrics.turns(set, net.forward(fed, set.size()), target, mode, limbAxis, DeadZone.NONE);
         double[] valid = new double[set.size() - set.invalidCount()];
         for (int i = 0, k = 0; i < set.size(); i++) {

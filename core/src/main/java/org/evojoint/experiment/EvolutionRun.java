@@ -329,10 +329,14 @@ public final class EvolutionRun implements AutoCloseable {
                 best.initialStep(), metrics, end.elapsedSeconds(), threads, mutationRate, genomeBits);
     }
 
-    /** The patterns the network is trained and scored on: those of the input mode ({@link InputMode#trainingSet}). */
+    /**
+     * The patterns the network is trained and scored on: those of the input mode ({@link InputMode#trainingSet}),
+     * fed as it feeds them ({@link InputMode#fed}).
+     */
     private static PatternSet fed(RunConfig config, PatternSet set) {
-        return config.dataset().inputMode().trainingSet(set, config.dataset().target(),
-                config.dataset().targetHemisphere(), config.limbAxis());
+        InputMode mode = config.dataset().inputMode();
+        return mode.fed(mode.trainingSet(set, config.dataset().target(), config.dataset().targetHemisphere(),
+                config.limbAxis()), config.limbAxis());
     }
 
     private static ThreadFactory daemonThreads() {

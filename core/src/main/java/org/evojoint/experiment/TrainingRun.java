@@ -67,8 +67,8 @@ public final class TrainingRun {
                 : WeightInit.initialize(t, tc.weightInit(), tc.initRange(), Rng.stream(seed, 2));
         long t0 = System.nanoTime();
         InputMode mode = config.dataset().inputMode();
-        PatternSet fed = mode.trainingSet(data.train(), config.dataset().target(), config.dataset().targetHemisphere(),
-                config.limbAxis());
+        PatternSet fed = mode.fed(mode.trainingSet(data.train(), config.dataset().target(),
+                config.dataset().targetHemisphere(), config.limbAxis()), config.limbAxis());
         TrainingResult r = tc.trainer().train(t, w0, fed, tc.maxEpochs(), tc.rprop().initialStep(), listener);
         if (r.cancelled()) {
             throw new CancellationException("the training was cancelled after " + r.epochs() + " epochs");

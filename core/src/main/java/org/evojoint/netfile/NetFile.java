@@ -72,12 +72,14 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
 
     public static final String FORMAT = "evojoint-net";
     /**
-     * The newest version, written for nets with target {@code endpoint} (a new {@code io.target} label, which an
-     * older reader refuses); the others are written as version 4 (a dead zone, {@code io.deadZone}), 3 (targets on
-     * the canonical hemisphere, {@code io.targetHemisphere}) or 2, byte for byte as before those keys, and
-     * every older version is read.
+     * The newest version, written for nets with input mode {@code direction} (a new {@code io.inputMode} label,
+     * which an older reader refuses); the others are written as version 5 (target {@code endpoint}, a new
+     * {@code io.target} label), 4 (a dead zone, {@code io.deadZone}), 3 (targets on the canonical hemisphere,
+     * {@code io.targetHemisphere}) or 2, byte for byte as before those keys, and every older version is read.
      */
-    public static final int VERSION = 5;
+    public static final int VERSION = 6;
+    /** The version of nets with target {@code endpoint} and without input mode {@code direction}. */
+    public static final int VERSION_ENDPOINT = 5;
     /** The version of nets with a dead zone and without target {@code endpoint}. */
     public static final int VERSION_DEAD_ZONE = 4;
     /** The version of nets without a dead zone whose targets are on the canonical hemisphere. */
@@ -130,10 +132,12 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
 
     /**
      * The network's raw outputs for the patterns of {@code set}, component-major, the network fed as its input mode
-     * says (the inputs, or their swings): what evaluating or applying the net starts from, before any dead zone.
+     * says (the inputs, their swings, or their limb directions): what evaluating or applying the net starts from,
+     * before any dead zone.
      */
     public double[][] outputs(PatternSet set) {
-        double[][] fed = inputMode.trainingSet(set, target, targetHemisphere, limbAxis).inputs();
+        double[][] fed = inputMode.encode(inputMode.trainingSet(set, target, targetHemisphere, limbAxis).inputs(),
+                set.size(), limbAxis);
         return network.forward(fed, set.size());
     }
 
@@ -179,7 +183,8 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         Topology t = network.topology();
         ObjectNode root = F.objectNode();
         root.put("format", FORMAT);
-        root.put("version", target == TargetKind.ENDPOINT ? VERSION : deadZone.active() ? VERSION_DEAD_ZONE
+        root.put("version", inputMode == InputMode.DIRECTION ? VERSION : target == TargetKind.ENDPOINT
+                ? VERSION_ENDPOINT : deadZone.active() ? VERSION_DEAD_ZONE
                 : targetHemisphere == TargetHemisphere.INPUT ? VERSION_INPUT_HEMISPHERE : VERSION_CANONICAL_HEMISPHERE);
         ArrayNode nodes = root.putArray("nodes");
         int firstOutput = t.nodeCount() - t.outputCount();
@@ -259,13 +264,17 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
         components(io, "inputs");
         components(io, "outputs");
         TargetKind target = io.requiredChoice("target", TargetKind.class);
-        if (target == TargetKind.ENDPOINT && version < VERSION) {
+        if (target == TargetKind.ENDPOINT && version < VERSION_ENDPOINT) {
             // the label is version 5's: an older file with it was not written by an evojoint that knew its meaning
-            throw io.fail("target", "\"endpoint\" needs net format version " + VERSION + ", the file is version "
-                    + version);
+            throw io.fail("target", "\"endpoint\" needs net format version " + VERSION_ENDPOINT + ", the file is"
+                    + " version " + version);
         }
         TargetHemisphere hemisphere = io.choice("targetHemisphere", TargetHemisphere.INPUT, TargetHemisphere.class);
         InputMode mode = io.choice("inputMode", InputMode.QUATERNION, InputMode.class);
+        if (mode == InputMode.DIRECTION && version < VERSION) {
+            throw io.fail("inputMode", "\"direction\" needs net format version " + VERSION + ", the file is version "
+                    + version);
+        }
         Vec3 limbAxis = ConfigReader.requiredDirection(io, "limbAxis");
         DeadZone zone = deadZone(io);
         ConstraintConfig constraint = ConfigReader.constraint(top.requiredObject("constraint"), limbAxis);
