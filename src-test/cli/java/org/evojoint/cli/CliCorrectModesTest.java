@@ -33,7 +33,7 @@ class CliCorrectModesTest {
     static Path dir;
 
     /** The same trained weights as a raw-quaternion net that records its swing training, and as a swing net. */
-    static Path raw, swing;
+    static Path raw, swing, direction;
     static TrainedNets.Fixture fixture;
 
     /** 40 degrees about X (outside the 20-degree cone about Y), then a 50-degree twist about the limb. */
@@ -50,6 +50,9 @@ class CliCorrectModesTest {
         swing = dir.resolve("swing.json");
         new NetFile(f.network(), f.target(), InputMode.QUATERNION, f.limbAxis(), f.constraint(), prov).write(raw);
         new NetFile(f.network(), f.target(), InputMode.SWING, f.limbAxis(), f.constraint(), prov).write(swing);
+        direction = dir.resolve("direction.json");
+        new NetFile(f.network(), f.target(), InputMode.DIRECTION, f.limbAxis(), f.constraint(), prov)
+                .write(direction);
     }
 
     private static CliRun correct(Path net, Quaternion q, String... more) {
@@ -74,6 +77,28 @@ class CliCorrectModesTest {
                 org.assertj.core.data.Offset.offset(1e-9));
         assertThat(text.err()).isEmpty();
         assertThat(text.out()).contains("input mode swing", "network input (swing)");
+    }
+
+    @Test
+    void aDirectionNetIsFedTheLimbDirectionAndSaysSo() throws Exception {
+        Quaternion s = TWISTED.swingTwist(Vec3.Y).swing().canonical();
+        JsonNode ofQ = Json.parse(correct(direction, TWISTED, "--json").out());
+        CliRun text = correct(direction, TWISTED);
+
+        assertThat(ofQ.get("inputMode").asText()).isEqualTo("direction");
+        Vec3 u = TWISTED.rotate(Vec3.Y);
+        JsonNode fed = ofQ.get("networkInput");
+        assertThat(fed.get(0).asDouble()).isZero();
+        assertThat(new Vec3(fed.get(1).asDouble(), fed.get(2).asDouble(), fed.get(3).asDouble()).distanceTo(u))
+                .isLessThan(1e-12);
+        assertThat(Quaternion.of(new double[] {ofQ.get("swing").get(0).asDouble(), ofQ.get("swing").get(1)
+                .asDouble(), ofQ.get("swing").get(2).asDouble(), ofQ.get("swing").get(3).asDouble()}, 0)
+                .sameRotation(s, 1e-12)).isTrue();
+        // the swing net fed the same weights something else: another output
+        assertThat(ofQ.get("output")).isNotEqualTo(Json.parse(correct(swing, TWISTED, "--json").out()).get("output"));
+        assertThat(text.err()).isEmpty();
+        assertThat(text.out()).contains("input mode direction", "network input (limb)", "  swing  ");
+        assertThat(Json.readTree(direction).get("version").asInt()).isEqualTo(6);
     }
 
     @Test
