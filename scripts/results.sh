@@ -20,7 +20,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
-studies="${STUDIES:-table3-regular table3-irregular alignment radius family-baseline ablation lamarckian family capacity}"
+studies="${STUDIES:-table3-regular table3-irregular alignment radius family-baseline ablation lamarckian family capacity direction}"
 run=false
 if [ "${1:-}" = "--run" ]; then run=true; shift; fi
 if [ $# -gt 0 ]; then echo "usage: scripts/results.sh [--run]" >&2; exit 2; fi
@@ -46,7 +46,7 @@ fi
 
 # Fig. 5 (error against position) for Table III's two rows only: the other studies' first combinations add nothing
 declare -A FIG5=([alignment]="--fig5-cells 0" [radius]="--fig5-cells 0" [family-baseline]="--fig5-cells 3" [ablation]="--fig5-cells 0"
-              [lamarckian]="--fig5-cells 0" [family]="--fig5-cells 3" [capacity]="--fig5-cells 0")
+              [lamarckian]="--fig5-cells 0" [family]="--fig5-cells 3" [capacity]="--fig5-cells 0" [direction]="--fig5-cells 0")
 for s in $studies; do
   [ -f "results/$s/cells.json" ] || { echo "results: results/$s holds no study (run scripts/results.sh --run)" >&2; exit 1; }
   ./evojoint report "results/$s" --out "results/$s/report" --formats png ${FIG5[$s]:-} >/dev/null
