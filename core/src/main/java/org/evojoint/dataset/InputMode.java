@@ -163,6 +163,14 @@ public enum InputMode implements Labeled {
     }
 
     /**
+     * What the network is fed for the patterns of {@code set} (orientations {@code q} with their targets): the
+     * {@link #encode} of the reference inputs of {@link #trainingSet}; what evaluating or applying a net starts from.
+     */
+    public double[][] fedInputs(PatternSet set, TargetKind target, TargetHemisphere hemisphere, Vec3 a) {
+        return encode(trainingSet(set, target, hemisphere, a).inputs(), set.size(), a);
+    }
+
+    /**
      * The patterns a network of this mode is trained on: {@code ref}'s ({@link #trainingSet}) with their inputs
      * {@linkplain #encode encoded}, targets and validity kept; {@code ref} itself but in direction mode.
      */

@@ -92,10 +92,8 @@ public final class DeadZoneCalibration {
             return Optional.empty();
         }
         DeadZoneSpec spec = config.training().deadZone().get();
-        PatternSet set = calibrationSet(spec, config, data);
-        double[] valid = validTurns(net, config.dataset().target(), config.dataset().targetHemisphere(),
-                config.dataset().inputMode(), config.limbAxis(), set);
-        return DeadZone.tail(valid, spec.percentile(), of(spec, config, net, set));
+        double[] valid = validTurns(config, net, calibrationSet(spec, config, data));
+        return DeadZone.tail(valid, spec.percentile(), calibrate(spec, valid));
     }
 
     /** The valid patterns {@code spec} calibrates on: its own sample, or the validation split's. */
@@ -106,13 +104,22 @@ public final class DeadZoneCalibration {
 
     /** The zone calibrated by {@code spec}'s percentile and ratio on the valid patterns of {@code set}. */
     public static DeadZone of(DeadZoneSpec spec, RunConfig config, Network net, PatternSet set) {
-        double[] valid = validTurns(net, config.dataset().target(), config.dataset().targetHemisphere(),
-                config.dataset().inputMode(), config.limbAxis(), set);
+        return calibrate(spec, validTurns(config, net, set));
+    }
+
+    /** The zone {@code spec} calibrates on the turns {@code valid}, its refusals named after the key. */
+    private static DeadZone calibrate(DeadZoneSpec spec, double[] valid) {
         try {
             return DeadZone.calibrate(valid, spec.percentile(), spec.ratio());
         } catch (IllegalArgumentException e) {
             throw new ConfigException("training.deadZone", e.getMessage());
         }
+    }
+
+    /** The turns of {@code net}'s valid patterns of {@code set}, fed and applied as {@code config} says. */
+    private static double[] validTurns(RunConfig config, Network net, PatternSet set) {
+        return validTurns(net, config.dataset().target(), config.dataset().targetHemisphere(),
+                config.dataset().inputMode(), config.limbAxis(), set);
     }
 
     /**
@@ -199,8 +206,7 @@ public final class DeadZoneCalibration {
     /** The turns in radians of the network's correction of the valid patterns of {@code set}, without a zone. */
     private static double[] validTurns(Network net, TargetKind target, TargetHemisphere hemisphere, InputMode mode,
                                        Vec3 limbAxis, PatternSet set) {
-        double[][] fed = mode.encode(mode.trainingSet(set, target, hemisphere, limbAxis).inputs(), set.size(),
-                limbAxis);
+        double[][] fed = mode.fedInputs(set, target, hemisphere, limbAxis);
         double[] turns = Metrics.turns(set, net.forward(fed, set.size()), target, mode, limbAxis, DeadZone.NONE);
         double[] valid = new double[set.size() - set.invalidCount()];
         for (int i = 0, k = 0; i < set.size(); i++) {

@@ -219,7 +219,7 @@ public record DeadZone(double startDeg, double endDeg) {
         }
         double bulk = percentile(validTurnsRad, 90);
         double at = percentile(validTurnsRad, percentile);
-        double start = Math.toDegrees(bulk > 0 ? Math.min(at, TAIL_CAP * bulk) : at);
+        double start = Math.toDegrees(capBinds(at, bulk) ? TAIL_CAP * bulk : at);
         if (!(start > 0)) {
             throw new IllegalArgumentException("the valid patterns' turns are all 0: no dead zone to calibrate");
         }
@@ -236,13 +236,18 @@ public record DeadZone(double startDeg, double endDeg) {
     public static Optional<Tail> tail(double[] validTurnsRad, double percentile, DeadZone zone) {
         double bulk = percentile(validTurnsRad, 90);
         double at = percentile(validTurnsRad, percentile);
-        if (!(bulk > 0) || at <= TAIL_CAP * bulk) {
+        if (!capBinds(at, bulk)) {
             return Optional.empty();
         }
         double endRad = Math.toRadians(zone.endDeg());
         long beyond = Arrays.stream(validTurnsRad).filter(t -> t > endRad).count();
         return Optional.of(new Tail(Math.toDegrees(at), Math.toDegrees(bulk),
                 (double) beyond / validTurnsRad.length));
+    }
+
+    /** Whether the {@link #TAIL_CAP} lowers a start at {@code at} for turns whose 90th percentile is {@code bulk}. */
+    private static boolean capBinds(double at, double bulk) {
+        return bulk > 0 && at > TAIL_CAP * bulk;
     }
 
     /**

@@ -94,8 +94,7 @@ public final class Metrics {
     /** All measures of {@code net} on {@code data} with targets on {@code hemisphere}, fed as {@code mode} says. */
     public static ErrorReport evaluate(Network net, PatternSet data, TargetKind target, TargetHemisphere hemisphere,
                                        InputMode mode, Vec3 limbAxis, double thresholdDeg) {
-        double[][] in = mode.encode(mode.trainingSet(data, target, hemisphere, limbAxis).inputs(), data.size(),
-                limbAxis);
+        double[][] in = mode.fedInputs(data, target, hemisphere, limbAxis);
         return evaluate(data, net.forward(in, data.size()), target, hemisphere, mode, limbAxis, thresholdDeg);
     }
 
@@ -126,8 +125,7 @@ public final class Metrics {
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             if (!set.isEmpty()) {
-                double[][] in = mode.encode(mode.trainingSet(set, target, hemisphere, limbAxis).inputs(),
-                        set.size(), limbAxis);
+                double[][] in = mode.fedInputs(set, target, hemisphere, limbAxis);
                 metrics.put(s, evaluate(set, net.forward(in, set.size()), target, hemisphere, mode, limbAxis,
                         thresholdDeg, zone));
             }
@@ -146,7 +144,7 @@ public final class Metrics {
 
     /**
      * All measures of the outputs {@code outputs[c][i]} of a network fed as {@code mode} says (the outputs for
-     * the inputs {@code mode.encode(mode.trainingSet(data, target, hemisphere, limbAxis).inputs(), ...)}) on {@code data}, whose
+     * the inputs {@code mode.fedInputs(data, target, hemisphere, limbAxis)}) on {@code data}, whose
      * targets are on {@code hemisphere}. Only SSE and MSE depend on the hemisphere (in swing mode, through the
      * swings' targets): the other measures compare rotations, or take the nearer of {@code t} and {@code -t}.
      */

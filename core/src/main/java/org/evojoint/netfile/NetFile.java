@@ -136,8 +136,7 @@ public record NetFile(Network network, TargetKind target, TargetHemisphere targe
      * before any dead zone.
      */
     public double[][] outputs(PatternSet set) {
-        double[][] fed = inputMode.encode(inputMode.trainingSet(set, target, targetHemisphere, limbAxis).inputs(),
-                set.size(), limbAxis);
+        double[][] fed = inputMode.fedInputs(set, target, targetHemisphere, limbAxis);
         return network.forward(fed, set.size());
     }
 
