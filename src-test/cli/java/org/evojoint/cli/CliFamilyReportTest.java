@@ -103,6 +103,35 @@ class CliFamilyReportTest {
     }
 
     @Test
+    void aBaselineSweepAddsTheComparisonFilesWhichALaterReportWithoutItRemoves() throws IOException {
+        Path compared = tmp.resolve("compared");
+        CliRun r = CliRun.of("report", sweep, "--out", compared, "--fig5-cells", "0", "--baseline", sweep);
+        assertThat(r.exitCode()).as(r.err()).isZero();
+        assertThat(r.out()).startsWith("report of 12 of 12 cells: 7 tables, 5 figures, 35 files in " + compared);
+        List<String> names = List.of("comparison.csv", "comparison.md", "fig-comparison.png", "fig-comparison.svg",
+                "fig-comparison.csv", "fig-comparison.md", "fig-comparison-paired.png", "fig-comparison-paired.svg",
+                "fig-comparison-paired.csv", "fig-comparison-paired.md");
+        assertThat(CliReportTest.files(compared).keySet()).containsAll(names);
+        // the sweep against itself: its baseline choice (darwinian) pairs with itself, differences of zero
+        List<String> rows = Files.readAllLines(compared.resolve("comparison.csv"));
+        assertThat(rows.get(0)).startsWith("sweep,inheritance,baseline,kind,joints,runs,");
+        assertThat(rows).hasSize(1 + 3 * 3);
+        List<String> columns = List.of(rows.get(0).split(","));
+        int mean = columns.indexOf("endpoint difference mean"), pairs = columns.indexOf("pairs");
+        String darwinianAll = rows.stream().filter(l -> l.contains(",darwinian,,all,")).findFirst().orElseThrow();
+        assertThat(darwinianAll.split(",")[pairs]).isEqualTo("6");
+        assertThat(Double.parseDouble(darwinianAll.split(",")[mean])).isZero();
+        String lamarckianAll = rows.stream().filter(l -> l.contains(",lamarckian,,all,")).findFirst().orElseThrow();
+        assertThat(Double.parseDouble(lamarckianAll.split(",")[mean])).isNotZero();
+        assertThat(Files.readString(compared.resolve("index.md"))).contains(
+                "### Comparison: each choice over the family", "](fig-comparison-paired.png)");
+        CliRun again = CliRun.of("report", sweep, "--out", compared, "--fig5-cells", "0");
+        assertThat(again.exitCode()).as(again.err()).isZero();
+        assertThat(CliReportTest.files(compared).keySet()).doesNotContainAnyElementsOf(names)
+                .isEqualTo(CliReportTest.files(report).keySet());
+    }
+
+    @Test
     void aSecondReportGivesTheSameBytes() throws IOException {
         Path again = tmp.resolve("again");
         CliRun r = CliRun.of("report", sweep, "--out", again, "--fig5-cells", "0");

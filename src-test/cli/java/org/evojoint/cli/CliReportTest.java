@@ -280,6 +280,11 @@ class CliReportTest {
                 "evojoint: --formats must list png and/or svg, separated by commas, got 'png,gif'"},
             {new Object[] {"report", sweep, "--fig5-cells", "-1"}, ExitCodes.USAGE,
                 "evojoint: --fig5-cells must be at least 0, got -1"},
+            {new Object[] {"report", sweep, "--baseline", dir.resolve("missing")}, ExitCodes.BAD_INPUT,
+                "evojoint: " + dir.resolve("missing") + ": does not exist"},
+            {new Object[] {"report", sweep, "--baseline", sweep}, ExitCodes.BAD_INPUT,
+                "evojoint: " + sweep + ": the sweep varies no family (no labelled entry), so its cells cannot be"
+                    + " paired joint by joint; --baseline compares two sweeps over one family"},
         };
         for (Object[] c : cases) {
             CliRun r = CliRun.of((Object[]) c[0]);

@@ -26,7 +26,8 @@ import picocli.CommandLine.Model.CommandSpec;
                 + " sweep directory's complete cells, and index.md showing them: the per-cell table, Table III's"
                 + " shape per combination, Table II, Figs. 3, 4, 5 and 9 to 11 as the sweep's varied keys call for,"
                 + " and for a sweep over a family (a labelled entry) the family table and figure, with the"
-                + " ablation table and figure when other keys vary beside it (see docs/reports.md).")
+                + " ablation table and figures when other keys vary beside it, and with --baseline the comparison"
+                + " with another sweep over the same family (see docs/reports.md).")
 final class ReportCommand implements Callable<Integer> {
 
     @Spec
@@ -39,6 +40,12 @@ final class ReportCommand implements Callable<Integer> {
             description = "Directory to write into (default: SWEEP_DIR/report); files of the same names are"
                     + " replaced, an earlier report's files this one does not write are removed, others kept.")
     Path out;
+
+    @Option(names = "--baseline", paramLabel = "BASE_DIR",
+            description = "Another sweep directory over the same family, run with the same seeds: add the"
+                    + " comparison table and figures, each of this sweep's choices against BASE_DIR's runs of the"
+                    + " same joint, repeat and dataset seed (paired differences with their standard errors).")
+    Path baseline;
 
     @Option(names = "--formats", paramLabel = "F[,F]", defaultValue = "png,svg",
             description = "Image formats of the plots: png, svg or both (default: ${DEFAULT-VALUE}).")
@@ -59,7 +66,8 @@ final class ReportCommand implements Callable<Integer> {
         SweepResults sweep = SweepResults.read(dir);
         Path target = out == null ? dir.resolve("report") : out;
         ReportFiles.checkDirectory(target);
-        Report report = ReportBuilder.build(sweep, fig5 == null ? Integer.MAX_VALUE : fig5);
+        SweepResults base = baseline == null ? null : SweepResults.read(baseline);
+        Report report = ReportBuilder.build(sweep, fig5 == null ? Integer.MAX_VALUE : fig5, base);
         Map<String, byte[]> files = ReportFiles.render(report, images);
         ReportFiles.write(files, target);
         spec.commandLine().getOut().println("report of " + report.completeCells() + " of " + report.totalCells()

@@ -38,6 +38,40 @@ final class AblationReport {
     }
 
     /**
+     * What the table and figures are called and how they say which choice is the baseline: a sweep's own
+     * ablation, or a sweep set against another ({@link SweepComparison}).
+     *
+     * @param id       the table's name and the figures' prefix ({@code ablation}: {@code fig-ablation})
+     * @param title    the titles' first word
+     * @param choices  the sentence that says what the choices are and which is the baseline
+     * @param axis     the figure's note on its x axis
+     */
+    record Naming(String id, String title, String choices, String axis) {
+        static final Naming ABLATION = new Naming("ablation", "Ablation", "Each combination of the values of the"
+                + " keys varied beside the family is a choice; the first (every key at its first value, as the sweep"
+                + " file lists them) is the baseline", "each combination of the values varied beside the family, in"
+                + " the sweep's order; the first is the baseline");
+
+        /** The naming of {@code sweep} set against {@code base}. */
+        static Naming comparison(SweepResults sweep, SweepResults base) {
+            return new Naming("comparison", "Comparison", "Each choice of the sweep " + quoted(sweep) + " (each"
+                    + " combination of the values varied beside the family, or the sweep itself when only the family"
+                    + " varies) is set against the baseline, the runs of the sweep " + quoted(base) + " (its first"
+                    + " choice) that pair with one of the sweep's: the same joint (label, limb axis and constraint)"
+                    + " and repeat with the same dataset seed", "first the baseline sweep's runs, then the sweep's"
+                    + " choices in its order");
+        }
+
+        private static String quoted(SweepResults s) {
+            return "`" + (s.name().isEmpty() ? s.dir().getFileName() : s.name()) + "` (" + s.dir() + ")";
+        }
+
+        String figure() {
+            return "fig-" + id;
+        }
+    }
+
+    /**
      * The endpoint error's paired differences of one choice and group against the baseline: every difference,
      * and per joint with a pair the mean of its differences.
      */
@@ -58,7 +92,8 @@ final class AblationReport {
                 int n = 0;
                 for (CellResult run : j.runs()) {
                     CellResult base = b.run(run.repeat());
-                    if (base != null) {
+                    // the same seed: the same test orientations (always so within a sweep; checked across two)
+                    if (base != null && base.datasetSeed() == run.datasetSeed()) {
                         double d = run.summary().testEndpoint() - base.summary().testEndpoint();
                         all.add(d);
                         sum += d;
@@ -88,7 +123,7 @@ final class AblationReport {
         }
     }
 
-    static Table table(FamilyCells f) {
+    static Table table(FamilyCells f, Naming n) {
         List<String> cols = new ArrayList<>(f.columns());
         cols.addAll(List.of("baseline", "kind", "joints", "runs"));
         for (Measure m : MEASURES) {
@@ -127,9 +162,8 @@ final class AblationReport {
                 rows.add(r);
             }
         }
-        return new Table("ablation", "Ablation: each choice over the family", "Each combination of the values of the"
-                + " keys varied beside the family is a choice; the first (every key at its first value, as the sweep"
-                + " file lists them) is the baseline" + (baseline == null ? ", which has no complete run yet" : "")
+        return new Table(n.id(), n.title() + ": each choice over the family", n.choices()
+                + (baseline == null ? ", which has no complete run yet" : "")
                 + ". Per choice and group of joints (the cones, the polygons, all; the kind read from each cell's"
                 + " constraint), over its joints with a complete run: the family mean, the mean over the joints of"
                 + " each joint's mean over its repeats, of the test split's endpoint error and 4-D distance"
@@ -149,7 +183,7 @@ final class AblationReport {
         return f.choices().get(0).baseline() ? f.choices().get(0) : null;
     }
 
-    static Figure figure(FamilyCells f) {
+    static Figure figure(FamilyCells f, Naming n) {
         List<String> names = new ArrayList<>();
         f.choices().forEach(c -> names.add(c.label()));
         List<Group> groups = f.groups().stream().filter(g -> g != Group.ALL).toList();
@@ -184,9 +218,8 @@ final class AblationReport {
         int lo = counts.stream().mapToInt(Integer::intValue).min().orElse(0);
         int hi = counts.stream().mapToInt(Integer::intValue).max().orElse(0);
         String joints = lo == hi ? Integer.toString(lo) : lo + " to " + hi;
-        return new Figure("fig-ablation", "Ablation: family-mean endpoint error per choice", "Per choice (x, each"
-                + " combination of the values varied beside the family, in the sweep's order; the first is the"
-                + " baseline): the family-mean endpoint error (section 3.1's Pythagorean error, normalised output,"
+        return new Figure(n.figure(), n.title() + ": family-mean endpoint error per choice", "Per choice (x, "
+                + n.axis() + "): the family-mean endpoint error (section 3.1's Pythagorean error, normalised output,"
                 + " test split), the mean over the joints of each joint's mean over its complete repeats, of the"
                 + " cones and of the polygons (the kind read from each cell's constraint), the two series set a"
                 + " little apart; " + joints + " joints per point. Error bars are the standard error of that mean"
@@ -198,7 +231,7 @@ final class AblationReport {
     }
 
     /** The paired figure, or null when there is no baseline or no other choice with a pair. */
-    static Figure pairedFigure(FamilyCells f) {
+    static Figure pairedFigure(FamilyCells f, Naming n) {
         Choice baseline = baseline(f);
         if (baseline == null || f.choices().size() < 2) {
             return null;
@@ -230,7 +263,7 @@ final class AblationReport {
         if (pairs == 0) {
             return null;
         }
-        return new Figure("fig-ablation-paired", "Ablation: each choice's paired difference from the baseline",
+        return new Figure(n.figure() + "-paired", n.title() + ": each choice's paired difference from the baseline",
                 "Per choice but the baseline (x, in the sweep's order): the mean over its pairs of the test split's"
                 + " endpoint error (normalised output) minus the baseline's, a pair being a joint and repeat where"
                 + " both cells are complete (they share the repeat's dataset seed, so the same validation and test"
@@ -239,8 +272,8 @@ final class AblationReport {
                 + " pair), which treats the pairs as independent. " + (groups.size() == 1 ? "Over the sweep's "
                 + kinds.get(0).label + " of the family." : "Over all the joints, and over the cones and the"
                 + " polygons apart, the three series set a little apart.") + " The like-for-like comparison: the"
-                + " joints' spread, which the error bars of `fig-ablation` show, is in both sides of a pair. The"
-                + " `ablation` table gives the numbers. All evojoint's.",
+                + " joints' spread, which the error bars of `" + n.figure() + "` show, is in both sides of a pair. The"
+                + " `" + n.id() + "` table gives the numbers. All evojoint's.",
                 Figure.Axis.categorical("choice", names),
                 Figure.Axis.linear("endpoint error difference, choice - baseline"), null, series, List.of(),
                 List.of(new Figure.Level(0, "baseline")));

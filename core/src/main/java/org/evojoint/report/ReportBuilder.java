@@ -21,7 +21,9 @@ import org.evojoint.report.SweepResults.Combination;
  *       {@code canonical}: Figs. 9 to 11 and their table ({@link AmbiguityFigures});</li>
  *   <li>a labelled entry (a family's joints, or any entry with {@code labels}): the family table and figure
  *       ({@link FamilyReport}); with other entries varied beside it, the ablation table and figure
- *       ({@link AblationReport}).</li>
+ *       ({@link AblationReport});</li>
+ *   <li>a baseline sweep given: the comparison table and figures, the sweep set against the baseline sweep's runs
+ *       of the same joints and seeds ({@link SweepComparison}).</li>
  * </ul>
  * Wherever values are shown, a labelled entry's are shown by their labels ({@link SweepResults#shown}).
  */
@@ -39,6 +41,16 @@ public final class ReportBuilder {
      * (at least 0). Refuses a sweep without a complete cell.
      */
     public static Report build(SweepResults sweep, int fig5Combinations) {
+        return build(sweep, fig5Combinations, null);
+    }
+
+    /**
+     * The report of {@code sweep}'s complete cells, and when {@code baseline} is not null the comparison table
+     * and figures of the sweep set against that other sweep over the same family ({@link SweepComparison}).
+     * Refuses a sweep without a complete cell, and a baseline sweep that has no family or no pair of cells with
+     * the sweep.
+     */
+    public static Report build(SweepResults sweep, int fig5Combinations, SweepResults baseline) {
         if (fig5Combinations < 0) {
             throw new IllegalArgumentException("fig5Combinations must be at least 0, got " + fig5Combinations);
         }
@@ -71,17 +83,25 @@ public final class ReportBuilder {
             tables.add(ValidPoseReport.table(family, data));
             tables.add(SteepErrorReport.table(family, data));
             if (family.ablation()) {
-                tables.add(AblationReport.table(family));
-                figures.add(AblationReport.figure(family));
-                Figure paired = AblationReport.pairedFigure(family);
-                if (paired != null) {
-                    figures.add(paired);
-                }
+                ablation(family, AblationReport.Naming.ABLATION, tables, figures);
             }
+        }
+        if (baseline != null) {
+            ablation(SweepComparison.of(sweep, baseline), AblationReport.Naming.comparison(sweep, baseline), tables,
+                    figures);
         }
         figures.addAll(PositionFigures.of(sweep, combos.subList(0, Math.min(fig5Combinations, combos.size())), data));
         return new Report("Report: sweep " + (sweep.name().isEmpty() ? "(unnamed)" : sweep.name()),
                 introduction(sweep, combos), sweep.cells().size(), sweep.totalCells(), tables, figures);
+    }
+
+    private static void ablation(FamilyCells f, AblationReport.Naming n, List<Table> tables, List<Figure> figures) {
+        tables.add(AblationReport.table(f, n));
+        figures.add(AblationReport.figure(f, n));
+        Figure paired = AblationReport.pairedFigure(f, n);
+        if (paired != null) {
+            figures.add(paired);
+        }
     }
 
     /** Thrown for a sweep with no complete cell yet. */
