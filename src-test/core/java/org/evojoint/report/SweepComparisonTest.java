@@ -72,8 +72,8 @@ class SweepComparisonTest {
                 "fig-comparison-paired");
         Table t = ReportBuilderTest.table(report, "comparison");
         assertThat(t.columns()).startsWith("sweep", "baseline", "kind", "joints", "runs");
-        assertThat(t.note()).contains("the sweep `longer` (" + longer + ")", "the sweep `tiny-family` (" + family
-                + ")");
+        assertThat(t.note()).contains("Each choice of the sweep `longer` (`" + longer + "`), each combination",
+                "the runs of the sweep `tiny-family` (`" + family + "`), its first choice,");
         List<Cell> base = FamilyReportTest.cells(family), variant = FamilyReportTest.cells(longer);
         for (String kind : List.of("cones", "polygons", "all")) {
             List<Double> d = new ArrayList<>();

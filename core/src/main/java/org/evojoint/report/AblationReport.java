@@ -54,16 +54,16 @@ final class AblationReport {
 
         /** The naming of {@code sweep} set against {@code base}. */
         static Naming comparison(SweepResults sweep, SweepResults base) {
-            return new Naming("comparison", "Comparison", "Each choice of the sweep " + quoted(sweep) + " (each"
-                    + " combination of the values varied beside the family, or the sweep itself when only the family"
-                    + " varies) is set against the baseline, the runs of the sweep " + quoted(base) + " (its first"
-                    + " choice) that pair with one of the sweep's: the same joint (label, limb axis and constraint)"
+            return new Naming("comparison", "Comparison", "Each choice of the sweep " + quoted(sweep) + ", each"
+                    + " combination of the values varied beside the family or the sweep itself when only the family"
+                    + " varies, is set against the baseline: the runs of the sweep " + quoted(base) + ", its first"
+                    + " choice, that pair with one of the sweep's, the same joint (label, limb axis and constraint)"
                     + " and repeat with the same dataset seed", "first the baseline sweep's runs, then the sweep's"
                     + " choices in its order");
         }
 
         private static String quoted(SweepResults s) {
-            return "`" + (s.name().isEmpty() ? s.dir().getFileName() : s.name()) + "` (" + s.dir() + ")";
+            return "`" + (s.name().isEmpty() ? s.dir().getFileName() : s.name()) + "` (`" + s.dir() + "`)";
         }
 
         String figure() {
