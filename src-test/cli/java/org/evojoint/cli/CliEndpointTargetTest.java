@@ -35,7 +35,7 @@ class CliEndpointTargetTest {
         assertThat(evolve.exitCode()).as(evolve.err()).isZero();
         NetFile net = NetFile.read(dir.resolve(EvolutionRun.BEST_NET));
         assertThat(net.target()).isEqualTo(TargetKind.ENDPOINT);
-        assertThat(Json.readTree(dir.resolve(EvolutionRun.BEST_NET)).get("version").asInt()).isEqualTo(5);
+        assertThat(Json.readTree(dir.resolve(EvolutionRun.BEST_NET)).get("version").asInt()).as("fed the direction, the default").isEqualTo(6);
         assertThat(DatasetCsv.read(dir.resolve(EvolutionRun.DATASET)).all().inferTarget())
                 .isEqualTo(TargetKind.ENDPOINT);
         JsonNode test = Json.readTree(dir.resolve(EvolutionRun.SUMMARY)).get("metrics").get("test");
@@ -60,7 +60,7 @@ class CliEndpointTargetTest {
         assertThat(jump.exitCode()).as(jump.err()).isZero();
         assertThat(Json.parse(jump.out()).get("boundaryJump").get("maxNetDeg").asDouble()).isFinite().isPositive();
         assertThat(calibrate.exitCode()).as(calibrate.err()).isZero();
-        assertThat(Json.readTree(zoned).get("version").asInt()).isEqualTo(5);
+        assertThat(Json.readTree(zoned).get("version").asInt()).as("fed the direction, the default").isEqualTo(6);
         assertThat(NetFile.read(zoned).deadZone().active()).isTrue();
         CliRun zonedEval = CliRun.of("eval", zoned, "--data", dir.resolve(EvolutionRun.DATASET), "--json");
         assertThat(zonedEval.exitCode()).as(zonedEval.err()).isZero();

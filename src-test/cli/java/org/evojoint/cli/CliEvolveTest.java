@@ -133,7 +133,7 @@ class CliEvolveTest {
     @Test
     void trainRefusesAnInitialNetOfAnotherInputMode(@TempDir Path tmp) throws Exception {
         TrainedNets.Fixture raw = TrainedNets.write(tmp, TargetKind.CORRECTION); // a quaternion-mode net
-        Path regular = correctionSample(tmp); // dataset.inputMode swing, the default
+        Path regular = correctionSample(tmp); // dataset.inputMode direction, the default
         ObjectNode quaternion = (ObjectNode) Json.readTree(regular);
         ((ObjectNode) quaternion.get("dataset")).put("inputMode", "quaternion");
         Path rawConfig = CliRun.write(tmp, "raw.json", Json.write(quaternion));
@@ -144,7 +144,7 @@ class CliEvolveTest {
 
         assertThat(bad.exitCode()).isEqualTo(ExitCodes.BAD_INPUT);
         assertThat(bad.errLines()).containsExactly("evojoint: " + raw.net() + ": the net's input mode is quaternion"
-                + " but the configuration's dataset.inputMode is swing");
+                + " but the configuration's dataset.inputMode is direction");
         assertThat(tmp.resolve("bad")).doesNotExist();
         assertThat(good.exitCode()).as(good.err()).isZero();
         assertThat(NetFile.read(tmp.resolve("good").resolve("trained-net.json")).inputMode())

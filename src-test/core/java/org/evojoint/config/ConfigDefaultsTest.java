@@ -25,7 +25,7 @@ class ConfigDefaultsTest {
         assertThat(c.limbAxis()).isEqualTo(Vec3.Y);
         assertThat(c.constraint()).isEqualTo(new ConstraintConfig.Cone(Vec3.Y, 30));
         assertThat(c.dataset()).isEqualTo(new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
-                HemisphereMode.AS_SAMPLED, TargetKind.ENDPOINT, OptionalDouble.empty(), 1));
+                HemisphereMode.AS_SAMPLED, TargetKind.ENDPOINT, OptionalDouble.empty(), 1, InputMode.DIRECTION));
         assertThat(c.dataset().target()).as("evojoint's, issue 9").isEqualTo(TargetKind.ENDPOINT);
     }
 
@@ -87,7 +87,7 @@ class ConfigDefaultsTest {
                 HemisphereMode.BOTH, TargetKind.CORRECTED, OptionalDouble.of(0.25), -9007199254740993L,
                 InputMode.QUATERNION));
         assertThat(ConfigReader.parse("{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30}}").dataset()
-                .inputMode()).as("the default for new nets").isEqualTo(InputMode.SWING);
+                .inputMode()).as("the default for new nets").isEqualTo(InputMode.DIRECTION);
     }
 
     @Test

@@ -19,7 +19,7 @@ class ProfileTest {
         RunConfig evojoint = ConfigReader.parse("{" + CONE + "}");
         RunConfig paper = ConfigReader.parse("{\"profile\": \"paper\", " + CONE + "}");
         assertThat(ConfigReader.parse("{\"profile\": \"evojoint\", " + CONE + "}")).isEqualTo(evojoint);
-        assertThat(evojoint.dataset().inputMode()).isEqualTo(InputMode.SWING);
+        assertThat(evojoint.dataset().inputMode()).isEqualTo(InputMode.DIRECTION);
         assertThat(evojoint.training().stopMeasure()).isEqualTo(StopMeasure.SSE);
         assertThat(paper.dataset().inputMode()).isEqualTo(InputMode.QUATERNION);
         assertThat(paper.training().stopMeasure()).isEqualTo(StopMeasure.SSE_PER_PATTERN);
@@ -31,7 +31,7 @@ class ProfileTest {
         assertThat(paper.dataset().target()).isEqualTo(TargetKind.CORRECTION);
         assertThat(evojoint.evolution().maxHidden()).isEqualTo(30);
         assertThat(paper.evolution().maxHidden()).isEqualTo(20);
-        RunConfig back = paper.toBuilder().dataset(d -> d.inputMode(InputMode.SWING).target(TargetKind.ENDPOINT))
+        RunConfig back = paper.toBuilder().dataset(d -> d.inputMode(InputMode.DIRECTION).target(TargetKind.ENDPOINT))
                 .training(t -> t.stopMeasure(StopMeasure.SSE))
                 .evolution(e -> e.lamarckian(true).elitism(1).maxHidden(30)).build();
         assertThat(back).isEqualTo(evojoint);

@@ -36,7 +36,7 @@ class RunDeadZoneTest {
 
     private static final String BASE = "{\"constraint\": {\"type\": \"cone\", \"radiusDeg\": 30},"
             + " \"dataset\": {\"train\": 200, \"validation\": 200, \"test\": 100, \"invalidShare\": %s,"
-            + " \"target\": \"correction\"},"
+            + " \"target\": \"correction\", \"inputMode\": \"swing\"},"
             + " \"evolution\": {\"generations\": 1, \"population\": 2, \"maxHidden\": 4},"
             + " \"training\": {\"maxEpochs\": 40, \"hidden\": 4%s}}";
 

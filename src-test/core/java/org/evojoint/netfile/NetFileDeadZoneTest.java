@@ -82,7 +82,8 @@ class NetFileDeadZoneTest {
             // the samples ask for "deadZone": {}: the 99.5th percentile of the valid turns, an end twice the start
             assertThat(net.deadZone().active()).as(s).isTrue();
             assertThat(net.deadZone().endDeg()).as(s).isCloseTo(2 * net.deadZone().startDeg(), within(1e-12));
-            assertThat(net.toJson().get("version").asInt()).as(s).isEqualTo(5);
+            // fed the limb direction (the default since issue 9's stage four): version 6
+            assertThat(net.toJson().get("version").asInt()).as(s).isEqualTo(6);
         }
     }
 }

@@ -50,14 +50,13 @@ class SampleNetsTest {
         Dataset data = DatasetGenerator.generate(config.joint(), config.dataset());
 
         assertThat(net.target()).isEqualTo(config.dataset().target());
-        assertThat(net.inputMode()).isEqualTo(config.dataset().inputMode()).isEqualTo(InputMode.SWING);
+        assertThat(net.inputMode()).isEqualTo(config.dataset().inputMode()).isEqualTo(InputMode.DIRECTION);
         assertThat(net.limbAxis()).isEqualTo(config.limbAxis());
         for (Split s : Split.values()) {
             PatternSet set = data.split(s);
             JsonNode recorded = provenance.get("metrics").get(s.label());
             // applied as the file says, its dead zone included, as the run measured it
-            double[][] fed = net.inputMode().trainingSet(set, net.target(), net.targetHemisphere(), net.limbAxis())
-                    .inputs();
+            double[][] fed = net.inputMode().fedInputs(set, net.target(), net.targetHemisphere(), net.limbAxis());
             JsonNode now = ErrorReportJson.of(Metrics.evaluate(set, net.network().forward(fed, set.size()),
                     net.target(), net.targetHemisphere(), net.inputMode(), net.limbAxis(),
                     recorded.get("thresholdDeg").asDouble(), net.deadZone()));
@@ -69,8 +68,9 @@ class SampleNetsTest {
 
     /**
      * Issue 6, section 5: the bundled nets, evolved on pure swings, correct uniformly random rotations (with any
-     * twist about the limb, on both hemispheres) within twice their error on swings, because they are in swing
-     * mode; fed the rotations raw, as version-1 files were, they are tens of degrees off.
+     * twist about the limb, on both hemispheres) within twice their error on swings, because what they are fed is
+     * computed from the swing (direction mode: the limb direction of the swing, which the twist does not change);
+     * fed the rotations raw, as version-1 files were, they are tens of degrees off.
      */
     @ParameterizedTest
     @MethodSource("nets")
@@ -82,14 +82,15 @@ class SampleNetsTest {
         PatternSet uniform = DatasetGenerator.generate(config.joint(), new DatasetSpec(new SamplerSpec.Uniform(), 1, 0,
                 20_000, HemisphereMode.AS_SAMPLED, d.target(), OptionalDouble.empty(), 6)).test();
 
-        ErrorReport onSwings = Metrics.evaluate(net.network(), swings, net.target(), InputMode.SWING, net.limbAxis(), 1);
-        ErrorReport swingMode = Metrics.evaluate(net.network(), uniform, net.target(), InputMode.SWING,
+        ErrorReport onSwings = Metrics.evaluate(net.network(), swings, net.target(), net.inputMode(), net.limbAxis(),
+                1);
+        ErrorReport swingMode = Metrics.evaluate(net.network(), uniform, net.target(), net.inputMode(),
                 net.limbAxis(), 1);
         ErrorReport raw = Metrics.evaluate(net.network(), uniform, net.target(), InputMode.QUATERNION,
                 net.limbAxis(), 1);
 
         System.out.printf(java.util.Locale.ROOT, "%s: mean angular error %.3f deg on swings (test split), %.3f deg on"
-                + " 20000 uniform rotations in swing mode, %.2f deg fed raw; mean endpoint error %.4f, %.4f, %.4f%n",
+                + " 20000 uniform rotations fed as the file says, %.2f deg fed raw; mean endpoint error %.4f, %.4f, %.4f%n",
                 file.getFileName(), onSwings.meanAngularDeg(), swingMode.meanAngularDeg(), raw.meanAngularDeg(),
                 onSwings.meanPythagorean(), swingMode.meanPythagorean(), raw.meanPythagorean());
         assertThat(swingMode.meanAngularDeg()).isLessThan(2 * onSwings.meanAngularDeg());

@@ -18,6 +18,7 @@ import org.evojoint.config.RunConfig;
 import org.evojoint.dataset.BoundaryFocus;
 import org.evojoint.dataset.Dataset;
 import org.evojoint.dataset.DatasetGenerator;
+import org.evojoint.dataset.InputMode;
 import org.evojoint.family.Family;
 import org.evojoint.family.FamilyGenerator;
 import org.evojoint.family.FamilyJoint;
@@ -199,8 +200,14 @@ class SweepCoVaryTest {
     }
 
     @Test
-    void theFamilySampleSweepIsTheDefaultFamilyWithTheRegularSamplesSettings() {
-        Sweep s = Sweep.of(SweepReader.read(Samples.dir().resolve("sweeps/family.json")));
+    void theFamilySampleSweepsAreTheDefaultFamilyWithTheRegularSamplesSettings() {
+        // family-direction.json: the defaults; family.json: the same fed the swing, the default before stage four
+        familySweep("sweeps/family-direction.json", null);
+        familySweep("sweeps/family.json", InputMode.SWING);
+    }
+
+    private static void familySweep(String file, InputMode inputMode) {
+        Sweep s = Sweep.of(SweepReader.read(Samples.dir().resolve(file)));
         Family f = FamilyGenerator.generate(FamilySpec.DEFAULT);
         assertThat(FamilyReader.read(Samples.dir().resolve("families/default.json"))).isEqualTo(FamilySpec.DEFAULT);
         assertThat(s.cells()).hasSize(25 * 5);
@@ -214,7 +221,8 @@ class SweepCoVaryTest {
                     .isEqualTo(regular.evolution());
             assertThat(c.config().training()).isEqualTo(regular.training());
             assertThat(c.config().dataset().toBuilder().seed(regular.dataset().seed()).build())
-                    .isEqualTo(regular.dataset());
+                    .isEqualTo(inputMode == null ? regular.dataset()
+                            : regular.dataset().toBuilder().inputMode(inputMode).build());
         }
     }
 

@@ -49,7 +49,7 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
                 TargetHemisphere.INPUT);
     }
 
-    /** With the default input mode, {@link InputMode#SWING}. */
+    /** Fed the swing, {@link InputMode#SWING} (the default until issue 9's family fed the limb direction). */
     public DatasetSpec(SamplerSpec sampler, int train, int validation, int test, HemisphereMode hemisphere,
                        TargetKind target, OptionalDouble invalidShare, long seed) {
         this(sampler, train, validation, test, hemisphere, target, invalidShare, seed, InputMode.SWING);
@@ -61,11 +61,12 @@ public record DatasetSpec(SamplerSpec sampler, int train, int validation, int te
     /**
      * The defaults (the {@code evojoint} profile's): swing sampling, 1000/500/1000 patterns, as sampled, the nearest
      * valid limb direction as the target ({@link TargetKind#ENDPOINT}, which issue 9's ablations found the better
-     * target with Lamarckian inheritance), no balancing, seed 1, and networks fed the swing
-     * ({@link InputMode#SWING}). The {@code paper} profile's target is the correction.
+     * target with Lamarckian inheritance), no balancing, seed 1, and networks fed the limb direction
+     * ({@link InputMode#DIRECTION}, which issue 9's family fed lower errors than the swing). The {@code paper}
+     * profile's target is the correction and its input the orientation itself.
      */
     public static final DatasetSpec DEFAULT = new DatasetSpec(new SamplerSpec.Swing(), 1000, 500, 1000,
-            HemisphereMode.AS_SAMPLED, TargetKind.ENDPOINT, OptionalDouble.empty(), 1);
+            HemisphereMode.AS_SAMPLED, TargetKind.ENDPOINT, OptionalDouble.empty(), 1, InputMode.DIRECTION);
 
     public DatasetSpec {
         present("dataset.sampler", sampler);

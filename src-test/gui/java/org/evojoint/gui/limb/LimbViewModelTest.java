@@ -54,8 +54,8 @@ class LimbViewModelTest {
         assertThat(report.mse()).isEqualTo(recorded.path("mse").asDouble());
         assertThat(report.confusion().accuracy()).isEqualTo(recorded.path("confusion").path("accuracy").asDouble());
         assertThat(m.statusProperty().get())
-                .startsWith("test split (1000 patterns): mean endpoint error 0.0035 (max 0.0252), MSE 9.25e-06")
-                .contains("validity accuracy 99.6 %");
+                .startsWith("test split (1000 patterns): mean endpoint error 0.0030 (max 0.1500), MSE 2.01e-05")
+                .contains("validity accuracy 99.5 %");
     }
 
     @Test

@@ -60,7 +60,7 @@ public final class KeyHelp {
         entry("dataset.boundaryBandDeg", new Help("number, degrees, in (0, 90]", "10",
                 "the band of boundaryShare; only with boundaryShare")),
         entry("dataset.seed", new Help("integer (64-bit)", "1", "the dataset's random seed")),
-        entry("dataset.inputMode", new Help("\"swing\", \"quaternion\", \"direction\"", "\"swing\"",
+        entry("dataset.inputMode", new Help("\"swing\", \"quaternion\", \"direction\"", "\"direction\"",
                 "what the networks are fed for an orientation q: its swing about the limb axis, q itself (the "
                 + "paper's input), or the limb direction q a q* (as (0, u), computed from the swing; net format "
                 + "version 6); recorded in the net file as io.inputMode (net-format.md, datasets.md)")),
