@@ -63,7 +63,7 @@ final class AblationReport {
         }
 
         private static String quoted(SweepResults s) {
-            return "`" + (s.name().isEmpty() ? s.dir().getFileName() : s.name()) + "` (`" + s.dir() + "`)";
+            return "`" + SweepComparison.name(s) + "` (`" + s.dir() + "`)";
         }
 
         String figure() {

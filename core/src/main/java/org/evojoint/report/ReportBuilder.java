@@ -87,8 +87,8 @@ public final class ReportBuilder {
             }
         }
         if (baseline != null) {
-            ablation(SweepComparison.of(sweep, baseline), AblationReport.Naming.comparison(sweep, baseline), tables,
-                    figures);
+            ablation(SweepComparison.of(family, sweep, baseline), AblationReport.Naming.comparison(sweep, baseline),
+                    tables, figures);
         }
         figures.addAll(PositionFigures.of(sweep, combos.subList(0, Math.min(fig5Combinations, combos.size())), data));
         return new Report("Report: sweep " + (sweep.name().isEmpty() ? "(unnamed)" : sweep.name()),

@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Objects;
 import java.util.TreeMap;
 
 import org.evojoint.config.ConstraintConfig;
@@ -39,11 +38,12 @@ final class SweepComparison {
     }
 
     /**
-     * The family cells of {@code sweep} with {@code base}'s first choice as the baseline (index 0) and the
-     * sweep's choices after it, shown under a first column {@code sweep} with each sweep's name.
+     * The family cells {@code f} of {@code sweep} (null when it has none) with {@code base}'s first choice as the
+     * baseline (index 0) and the sweep's choices after it, shown under a first column {@code sweep} with each
+     * sweep's name.
      */
-    static FamilyCells of(SweepResults sweep, SweepResults base) {
-        FamilyCells f = FamilyCells.of(sweep), b = FamilyCells.of(base);
+    static FamilyCells of(FamilyCells f, SweepResults sweep, SweepResults base) {
+        FamilyCells b = FamilyCells.of(base);
         if (f == null || b == null) {
             throw new NoPairException((f == null ? sweep : base).dir() + ": the sweep varies no family (no"
                     + " labelled entry), so its cells cannot be paired joint by joint; --baseline compares two"
@@ -64,13 +64,11 @@ final class SweepComparison {
         List<Joint> baseJoints = new ArrayList<>();
         Choice first = b.choices().get(0);
         Map<Integer, List<CellResult>> byPosition = new TreeMap<>();
-        Map<Integer, String> labels = new HashMap<>();
         for (Joint j : first.joints()) {
             for (CellResult r : j.runs()) {
                 Integer p = positions.get(Key.of(j.label(), r));
                 if (p != null) {
                     byPosition.computeIfAbsent(p, k -> new ArrayList<>()).add(r);
-                    labels.put(p, j.label());
                 }
             }
         }
@@ -79,7 +77,8 @@ final class SweepComparison {
                     + " same joint (label, limb axis and constraint), repeat and dataset seed; --baseline compares"
                     + " two sweeps run with the same seeds over one family");
         }
-        byPosition.forEach((p, runs) -> baseJoints.add(new Joint(p, labels.get(p), runs.get(0).kind(), runs)));
+        // a pair's label is the sweep's joint's at that position
+        byPosition.forEach((p, runs) -> baseJoints.add(new Joint(p, f.labels().get(p), runs.get(0).kind(), runs)));
         List<String> blanks = f.columns().stream().map(c -> "").toList();
         List<String> baseShown = new ArrayList<>(List.of(baseName));
         baseShown.addAll(blanks);
@@ -96,15 +95,15 @@ final class SweepComparison {
         return new FamilyCells(f.entry(), f.name(), f.labels(), columns, choices);
     }
 
-    private static String name(SweepResults s) {
+    /** How a sweep is named in the comparison: its name, else its directory's. */
+    static String name(SweepResults s) {
         return s.name().isEmpty() ? s.dir().getFileName().toString() : s.name();
     }
 
     /** What two cells must share to pair. */
     private record Key(String label, Vec3 limbAxis, ConstraintConfig constraint, int repeat, long datasetSeed) {
         static Key of(String label, CellResult c) {
-            return new Key(label, Objects.requireNonNull(c.config().limbAxis()), c.config().constraint(),
-                    c.repeat(), c.datasetSeed());
+            return new Key(label, c.config().limbAxis(), c.config().constraint(), c.repeat(), c.datasetSeed());
         }
     }
 }
