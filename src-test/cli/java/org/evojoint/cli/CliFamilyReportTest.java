@@ -39,7 +39,7 @@ class CliFamilyReportTest {
         report = tmp.resolve("report");
         CliRun r = CliRun.of("report", sweep, "--out", report, "--fig5-cells", "0");
         assertThat(r.exitCode()).as(r.err()).isZero();
-        assertThat(r.out()).startsWith("report of 12 of 12 cells: 6 tables, 3 figures, 25 files in " + report);
+        assertThat(r.out()).startsWith("report of 12 of 12 cells: 7 tables, 3 figures, 27 files in " + report);
         joints = Files.readAllLines(report.resolve("family.csv")).stream().skip(1).map(l -> l.split(",")[2])
                 .filter(j -> j.matches("[pc]\\d\\d-.*")).distinct().toList();
         assertThat(joints).hasSize(3);
@@ -57,7 +57,7 @@ class CliFamilyReportTest {
     @Test
     void theFamilyAndAblationFilesAreWrittenAndIndexed() throws IOException {
         assertThat(CliReportTest.files(report).keySet()).contains("family.csv", "family.md", "ablation.csv",
-                "ablation.md", "fig-family.png", "fig-family.svg", "fig-family.csv", "fig-family.md",
+                "ablation.md", "ablation-joints.csv", "ablation-joints.md", "fig-family.png", "fig-family.svg", "fig-family.csv", "fig-family.md",
                 "fig-ablation.png", "fig-ablation.svg", "fig-ablation.csv", "fig-ablation.md", "fig-ablation-paired.png",
                 "fig-ablation-paired.csv", "fig-ablation-paired.md", "valid-poses.csv",
                 "valid-poses.md", "steep.csv", "steep.md");
@@ -107,8 +107,9 @@ class CliFamilyReportTest {
         Path compared = tmp.resolve("compared");
         CliRun r = CliRun.of("report", sweep, "--out", compared, "--fig5-cells", "0", "--baseline", sweep);
         assertThat(r.exitCode()).as(r.err()).isZero();
-        assertThat(r.out()).startsWith("report of 12 of 12 cells: 7 tables, 5 figures, 35 files in " + compared);
-        List<String> names = List.of("comparison.csv", "comparison.md", "fig-comparison.png", "fig-comparison.svg",
+        assertThat(r.out()).startsWith("report of 12 of 12 cells: 9 tables, 5 figures, 39 files in " + compared);
+        List<String> names = List.of("comparison.csv", "comparison.md", "comparison-joints.csv",
+                "comparison-joints.md", "fig-comparison.png", "fig-comparison.svg",
                 "fig-comparison.csv", "fig-comparison.md", "fig-comparison-paired.png", "fig-comparison-paired.svg",
                 "fig-comparison-paired.csv", "fig-comparison-paired.md");
         assertThat(CliReportTest.files(compared).keySet()).containsAll(names);

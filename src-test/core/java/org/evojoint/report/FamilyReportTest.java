@@ -148,7 +148,7 @@ class FamilyReportTest {
                 "valid-poses", "steep");
         assertThat(familyReport.figures()).extracting(Figure::id).containsExactly("fig-family");
         assertThat(ablationReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
-                "valid-poses", "steep", "ablation");
+                "valid-poses", "steep", "ablation", "ablation-joints");
         assertThat(ablationReport.figures()).extracting(Figure::id).containsExactly("fig-family", "fig-ablation",
                 "fig-ablation-paired");
         assertThat(misnamedReport.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
@@ -321,6 +321,43 @@ class FamilyReportTest {
                     .isCloseTo(sd(d) / Math.sqrt(d.size()), within(1e-15));
             assertThat(ReportBuilderTest.number(t, lam, "joints paired")).isEqualTo(js.size());
             assertThat(ReportBuilderTest.number(t, lam, "joints better")).isEqualTo(better);
+        }
+    }
+
+    @Test
+    void thePerJointTableIsEachJointsPairedDifference() {
+        List<Cell> cells = cells(ablation);
+        Table t = ReportBuilderTest.table(ablationReport, "ablation-joints");
+        assertThat(t.columns()).containsExactly("inheritance", "joint", "kind", "pairs", "baseline endpoint error mean",
+                "endpoint error mean", "endpoint difference mean", "endpoint difference (% of baseline)",
+                "endpoint difference paired SE", "pairs better");
+        List<String> joints = joints(cells);
+        // the baseline has no row of its own; every other choice one per joint, in the family's order
+        assertThat(t.rows()).hasSize(joints.size());
+        for (int i = 0; i < joints.size(); i++) {
+            String j = joints.get(i);
+            assertThat(ReportBuilderTest.text(t, i, "joint")).isEqualTo(j);
+            assertThat(ReportBuilderTest.text(t, i, "inheritance")).isEqualTo("lamarckian");
+            assertThat(ReportBuilderTest.text(t, i, "kind")).isEqualTo(of(cells, j, null).get(0).type());
+            List<Double> lam = new ArrayList<>(), base = new ArrayList<>(), d = new ArrayList<>();
+            for (Cell c : of(cells, j, "lamarckian")) {
+                Cell b = of(cells, j, "darwinian").stream().filter(x -> x.repeat() == c.repeat()).findFirst()
+                        .orElseThrow();
+                lam.add(c.endpoint());
+                base.add(b.endpoint());
+                d.add(c.endpoint() - b.endpoint());
+            }
+            assertThat(ReportBuilderTest.number(t, i, "pairs")).isEqualTo(d.size());
+            assertThat(ReportBuilderTest.number(t, i, "baseline endpoint error mean")).isCloseTo(mean(base),
+                    within(1e-15));
+            assertThat(ReportBuilderTest.number(t, i, "endpoint error mean")).isCloseTo(mean(lam), within(1e-15));
+            assertThat(ReportBuilderTest.number(t, i, "endpoint difference mean")).isCloseTo(mean(d), within(1e-15));
+            assertThat(ReportBuilderTest.number(t, i, "endpoint difference (% of baseline)"))
+                    .isCloseTo(100 * mean(d) / mean(base), within(1e-12));
+            assertThat(ReportBuilderTest.number(t, i, "endpoint difference paired SE"))
+                    .isCloseTo(sd(d) / Math.sqrt(d.size()), within(1e-15));
+            assertThat(ReportBuilderTest.number(t, i, "pairs better"))
+                    .isEqualTo(d.stream().filter(x -> x < 0).count());
         }
     }
 

@@ -67,7 +67,7 @@ class SweepComparisonTest {
     @Test
     void theComparisonIsTheMeanOfThePairedDifferences() {
         assertThat(report.tables()).extracting(Table::id).containsExactly("cells", "table3", "family",
-                "valid-poses", "steep", "comparison");
+                "valid-poses", "steep", "comparison", "comparison-joints");
         assertThat(report.figures()).extracting(Figure::id).containsExactly("fig-family", "fig-comparison",
                 "fig-comparison-paired");
         Table t = ReportBuilderTest.table(report, "comparison");
@@ -126,6 +126,39 @@ class SweepComparisonTest {
         assertThat(ReportBuilderTest.number(t, v, "pairs")).isEqualTo(6);
         assertThat(ReportBuilderTest.number(t, v, "endpoint difference mean")).isZero();
         assertThat(ReportBuilderTest.number(t, v, "joints better")).isZero();
+        Table perJoint = ReportBuilderTest.table(self, "comparison-joints");
+        assertThat(perJoint.rows()).hasSize(3);
+        for (int i = 0; i < 3; i++) {
+            assertThat(ReportBuilderTest.number(perJoint, i, "pairs")).isEqualTo(2);
+            assertThat(ReportBuilderTest.number(perJoint, i, "endpoint difference mean")).isZero();
+            assertThat(ReportBuilderTest.number(perJoint, i, "endpoint error mean"))
+                    .isEqualTo(ReportBuilderTest.number(perJoint, i, "baseline endpoint error mean"));
+            assertThat(ReportBuilderTest.number(perJoint, i, "pairs better")).isZero();
+        }
+    }
+
+    @Test
+    void thePerJointComparisonPairsEachJointsRunsWithTheBaselineSweeps() {
+        Table t = ReportBuilderTest.table(report, "comparison-joints");
+        assertThat(t.columns()).startsWith("sweep", "joint", "kind", "pairs");
+        List<Cell> base = FamilyReportTest.cells(family), variant = FamilyReportTest.cells(longer);
+        List<String> joints = FamilyReportTest.joints(base);
+        assertThat(t.rows()).hasSize(joints.size());
+        for (int i = 0; i < joints.size(); i++) {
+            List<Cell> b = FamilyReportTest.of(base, joints.get(i), null);
+            List<Cell> v = FamilyReportTest.of(variant, joints.get(i), null);
+            List<Double> d = new ArrayList<>();
+            for (int r = 0; r < b.size(); r++) {
+                d.add(v.get(r).endpoint() - b.get(r).endpoint());
+            }
+            assertThat(ReportBuilderTest.text(t, i, "sweep")).isEqualTo("longer");
+            assertThat(ReportBuilderTest.text(t, i, "joint")).isEqualTo(joints.get(i));
+            assertThat(ReportBuilderTest.number(t, i, "baseline endpoint error mean"))
+                    .isCloseTo(FamilyReportTest.mean(b.stream().map(Cell::endpoint).toList()), within(1e-15));
+            assertThat(ReportBuilderTest.number(t, i, "endpoint difference mean"))
+                    .isCloseTo(FamilyReportTest.mean(d), within(1e-15));
+            assertThat(ReportBuilderTest.number(t, i, "pairs better")).isEqualTo(d.stream().filter(x -> x < 0).count());
+        }
     }
 
     @Test

@@ -20,6 +20,7 @@ import org.evojoint.report.FamilyCells.Measure;
  *       minus baseline, over every joint and repeat whose two cells are both complete (they share the repeat's
  *       dataset seed): its mean, sample sd and paired standard error {@code sd / sqrt(pairs)}, the joints with a
  *       pair and those whose mean difference is below zero (the choice better);</li>
+ *   <li>the table {@code ablation-joints} ({@link JointPairs#table}): the same pairs per choice and joint;</li>
  *   <li>the figure {@code fig-ablation}: the choices on x, the family-mean endpoint error per group with the
  *       standard error of that mean over the joints as error bar, the baseline's as levels;</li>
  *   <li>the figure {@code fig-ablation-paired}: the choices but the baseline on x, the mean paired difference
@@ -84,24 +85,14 @@ final class AblationReport {
         static Pairs of(Choice c, Choice baseline, Group g) {
             List<Double> all = new ArrayList<>(), perJoint = new ArrayList<>();
             for (Joint j : c.joints(g)) {
-                Joint b = baseline.joint(j.position());
-                if (b == null) {
-                    continue;
-                }
-                double sum = 0;
-                int n = 0;
-                for (CellResult run : j.runs()) {
-                    CellResult base = b.run(run.repeat());
-                    // the same seed: the same test orientations (always so within a sweep; checked across two)
-                    if (base != null && base.datasetSeed() == run.datasetSeed()) {
-                        double d = run.summary().testEndpoint() - base.summary().testEndpoint();
+                JointPairs p = JointPairs.of(j, baseline.joint(j.position()));
+                if (!p.isEmpty()) {
+                    double sum = 0;
+                    for (double d : p.differences()) {
                         all.add(d);
                         sum += d;
-                        n++;
                     }
-                }
-                if (n > 0) {
-                    perJoint.add(sum / n);
+                    perJoint.add(sum / p.differences().size());
                 }
             }
             return new Pairs(all, perJoint);

@@ -21,7 +21,7 @@ import org.evojoint.report.SweepResults.Combination;
  *       {@code canonical}: Figs. 9 to 11 and their table ({@link AmbiguityFigures});</li>
  *   <li>a labelled entry (a family's joints, or any entry with {@code labels}): the family table and figure
  *       ({@link FamilyReport}); with other entries varied beside it, the ablation table and figure
- *       ({@link AblationReport});</li>
+ *       and its per-joint paired table ({@link AblationReport}, {@link JointPairs});</li>
  *   <li>a baseline sweep given: the comparison table and figures, the sweep set against the baseline sweep's runs
  *       of the same joints and seeds ({@link SweepComparison}).</li>
  * </ul>
@@ -97,6 +97,10 @@ public final class ReportBuilder {
 
     private static void ablation(FamilyCells f, AblationReport.Naming n, List<Table> tables, List<Figure> figures) {
         tables.add(AblationReport.table(f, n));
+        Table perJoint = JointPairs.table(f, n);
+        if (perJoint != null) {
+            tables.add(perJoint);
+        }
         figures.add(AblationReport.figure(f, n));
         Figure paired = AblationReport.pairedFigure(f, n);
         if (paired != null) {

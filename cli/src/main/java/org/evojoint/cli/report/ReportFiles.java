@@ -69,9 +69,9 @@ public final class ReportFiles {
      * report's file of such a name that this report does not write (a Fig. 5 of a combination no longer chosen)
      * is removed, so that the directory holds one report; every other file is left alone.
      */
-    static final Pattern OWN = Pattern.compile("(cells|table2|table3|amb|family|valid-poses|steep|ablation"
-            + "|comparison)\\.(csv|md)|fig(3|4|9|10|11|5-[0-9]+|-family|-ablation(-paired)?|-comparison(-paired)?)"
-            + "\\.(png|svg|csv|md)|index\\.md");
+    static final Pattern OWN = Pattern.compile("(cells|table2|table3|amb|family|valid-poses|steep"
+            + "|(ablation|comparison)(-joints)?)\\.(csv|md)"
+            + "|fig(3|4|9|10|11|5-[0-9]+|-family|-(ablation|comparison)(-paired)?)\\.(png|svg|csv|md)|index\\.md");
 
     /**
      * Writes {@code files} into the directory {@code out} (created if missing), each atomically, replacing files
