@@ -60,7 +60,7 @@ record JointPairs(Joint joint, List<Double> errors, List<Double> baseErrors) {
      * The table {@code ID-joints} (ID the ablation's or comparison's own), or null when no choice but the baseline
      * has a pair: per choice but the baseline and per joint with a pair, in the family's order, the joint's kind,
      * its pairs, the baseline's and the choice's mean endpoint error over those pairs, the mean difference, that
-     * difference as a share of the baseline's mean, its paired standard error, and the pairs in which the choice
+     * difference as a share of the baseline's mean (none where that is 0), its paired standard error, and the pairs in which the choice
      * is better.
      */
     static Table table(FamilyCells f, AblationReport.Naming n) {
@@ -90,7 +90,7 @@ record JointPairs(Joint joint, List<Double> errors, List<Double> baseErrors) {
                 r.add(Table.number(base, 4));
                 r.add(Table.number(Stats.of(p.errors(), x -> x).mean(), 4));
                 r.add(Table.number(diff.mean(), 4));
-                r.add(Table.number(100 * diff.mean() / base, 3));
+                r.add(Table.number(base == 0 ? Double.NaN : 100 * diff.mean() / base, 3)); // no share of 0
                 r.add(Table.number(d.size() < 2 ? Double.NaN : diff.sd() / Math.sqrt(d.size())));
                 r.add(Table.number(d.stream().filter(x -> x < 0).count()));
                 rows.add(r);
