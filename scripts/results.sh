@@ -20,7 +20,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
-studies="${STUDIES:-table3-regular table3-irregular alignment radius family-baseline ablation lamarckian family capacity direction family-direction}"
+studies="${STUDIES:-table3-regular table3-irregular alignment radius family-baseline ablation lamarckian family capacity direction family-direction capacity-direction}"
 run=false
 if [ "${1:-}" = "--run" ]; then run=true; shift; fi
 if [ $# -gt 0 ]; then echo "usage: scripts/results.sh [--run]" >&2; exit 2; fi
@@ -47,9 +47,10 @@ fi
 # Fig. 5 (error against position) for Table III's two rows only: the other studies' first combinations add nothing
 declare -A FIG5=([alignment]="--fig5-cells 0" [radius]="--fig5-cells 0" [family-baseline]="--fig5-cells 3" [ablation]="--fig5-cells 0"
               [lamarckian]="--fig5-cells 0" [family]="--fig5-cells 3" [capacity]="--fig5-cells 0" [direction]="--fig5-cells 0"
-              [family-direction]="--fig5-cells 0")
+              [family-direction]="--fig5-cells 0" [capacity-direction]="--fig5-cells 0")
 # a study run with another's seeds, paired with it cell by cell (report --baseline)
-declare -A BASELINE=([family-direction]="--baseline results/family")
+declare -A BASELINE=([family-direction]="--baseline results/family"
+                   [capacity-direction]="--baseline results/family-direction")
 for s in $studies; do
   [ -f "results/$s/cells.json" ] || { echo "results: results/$s holds no study (run scripts/results.sh --run)" >&2; exit 1; }
   ./evojoint report "results/$s" --out "results/$s/report" --formats png ${FIG5[$s]:-} ${BASELINE[$s]:-} >/dev/null
