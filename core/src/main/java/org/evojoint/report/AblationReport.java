@@ -87,12 +87,8 @@ final class AblationReport {
             for (Joint j : c.joints(g)) {
                 JointPairs p = JointPairs.of(j, baseline.joint(j.position()));
                 if (!p.isEmpty()) {
-                    double sum = 0;
-                    for (double d : p.differences()) {
-                        all.add(d);
-                        sum += d;
-                    }
-                    perJoint.add(sum / p.differences().size());
+                    all.addAll(p.differences());
+                    perJoint.add(p.pairs().stats().mean());
                 }
             }
             return new Pairs(all, perJoint);
@@ -170,7 +166,7 @@ final class AblationReport {
     }
 
     /** The baseline choice, or null when it has no complete cell. */
-    private static Choice baseline(FamilyCells f) {
+    static Choice baseline(FamilyCells f) {
         return f.choices().get(0).baseline() ? f.choices().get(0) : null;
     }
 

@@ -47,6 +47,14 @@ record JointPairs(Joint joint, List<Double> errors, List<Double> baseErrors) {
         return errors.isEmpty();
     }
 
+    /**
+     * The joint's differences as the ablation table pools a group's, for their statistics and paired standard
+     * error (no per-joint means: they are one joint's).
+     */
+    AblationReport.Pairs pairs() {
+        return new AblationReport.Pairs(differences(), List.of());
+    }
+
     /** Each pair's choice minus baseline, in repeat order. */
     List<Double> differences() {
         List<Double> d = new ArrayList<>(errors.size());
@@ -60,11 +68,11 @@ record JointPairs(Joint joint, List<Double> errors, List<Double> baseErrors) {
      * The table {@code ID-joints} (ID the ablation's or comparison's own), or null when no choice but the baseline
      * has a pair: per choice but the baseline and per joint with a pair, in the family's order, the joint's kind,
      * its pairs, the baseline's and the choice's mean endpoint error over those pairs, the mean difference, that
-     * difference as a share of the baseline's mean (none where that is 0), its paired standard error, and the pairs in which the choice
-     * is better.
+     * difference as a share of the baseline's mean (none where that is 0), its paired standard error, and the
+     * pairs in which the choice is better.
      */
     static Table table(FamilyCells f, AblationReport.Naming n) {
-        Choice baseline = f.choices().get(0).baseline() ? f.choices().get(0) : null;
+        Choice baseline = AblationReport.baseline(f);
         if (baseline == null) {
             return null;
         }
@@ -79,8 +87,9 @@ record JointPairs(Joint joint, List<Double> errors, List<Double> baseErrors) {
                 if (p.isEmpty()) {
                     continue;
                 }
-                List<Double> d = p.differences();
-                Stats diff = Stats.of(d, x -> x);
+                AblationReport.Pairs pairs = p.pairs();
+                List<Double> d = pairs.differences();
+                Stats diff = pairs.stats();
                 double base = Stats.of(p.baseErrors(), x -> x).mean();
                 List<Table.Cell> r = new ArrayList<>();
                 c.shown().forEach(v -> r.add(Table.text(v)));
@@ -91,7 +100,7 @@ record JointPairs(Joint joint, List<Double> errors, List<Double> baseErrors) {
                 r.add(Table.number(Stats.of(p.errors(), x -> x).mean(), 4));
                 r.add(Table.number(diff.mean(), 4));
                 r.add(Table.number(base == 0 ? Double.NaN : 100 * diff.mean() / base, 3)); // no share of 0
-                r.add(Table.number(d.size() < 2 ? Double.NaN : diff.sd() / Math.sqrt(d.size())));
+                r.add(Table.number(pairs.standardError()));
                 r.add(Table.number(d.stream().filter(x -> x < 0).count()));
                 rows.add(r);
             }
